@@ -1,0 +1,3 @@
+//! Linear dispersion of active elastocapillary solids: the planar half-space (`planar`) and the
+//! spherical droplet (`sphere`).
+#![warn(missing_docs)]

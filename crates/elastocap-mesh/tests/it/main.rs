@@ -1,0 +1,1 @@
+//! Integration tests of elastocap-mesh (one binary; modules are added beside this file).

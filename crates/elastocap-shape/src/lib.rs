@@ -1,0 +1,2 @@
+//! Nonlinear shape energies of active elastocapillary ellipsoids.
+#![warn(missing_docs)]

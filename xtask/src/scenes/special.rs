@@ -1,0 +1,7 @@
+//! Scenes of the special area.
+
+use super::Scene;
+
+pub(super) fn scenes() -> Vec<Scene> {
+    vec![]
+}
