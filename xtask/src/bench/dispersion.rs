@@ -1,7 +1,15 @@
-//! Error-vs-runtime benchmarks of the dispersion area.
+//! Error-vs-runtime benchmarks of the dispersion area: the planar half-space
+//! (`dispersion_planar.rs`) and the spherical droplet (`dispersion_sphere.rs`).
 
 use super::{BenchOpts, Row};
 
-pub(super) fn run(_opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
-    Ok(vec![])
+#[path = "dispersion_planar.rs"]
+mod planar;
+#[path = "dispersion_sphere.rs"]
+mod sphere;
+
+pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
+    let mut v = planar::run(opts)?;
+    v.extend(sphere::run(opts)?);
+    Ok(v)
 }
