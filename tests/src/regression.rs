@@ -95,7 +95,8 @@ pub fn within(value: f64, expected: f64, abs_tol: f64, rel_tol: f64) -> bool {
 pub fn run(filters: &[String]) -> Result<Vec<Outcome>, String> {
     let entries = load()?;
     let code = checks();
-    let selected = |id: &str| filters.is_empty() || filters.iter().any(|f| id.starts_with(f.as_str()));
+    let selected =
+        |id: &str| filters.is_empty() || filters.iter().any(|f| id.starts_with(f.as_str()));
     let mut out = Vec::new();
     for e in entries.iter().filter(|e| selected(&e.id)) {
         let (value, error) = match code.get(e.id.as_str()) {

@@ -65,7 +65,8 @@ impl Ctx {
 
     /// `DIR/<scene><suffix>.<ext>`; `suffix` is "" for the main picture, e.g. "-inset" otherwise.
     pub fn path(&self, suffix: &str, ext: &str) -> PathBuf {
-        self.out_dir.join(format!("{}{}.{}", self.name, suffix, ext))
+        self.out_dir
+            .join(format!("{}{}.{}", self.name, suffix, ext))
     }
 
     /// Notes a file the scene wrote (listed in the sidecar and the summary).
@@ -80,9 +81,11 @@ impl Ctx {
         }
         let pb = ProgressBar::new(len);
         pb.set_style(
-            ProgressStyle::with_template("  {prefix:>12} {msg:<24} [{bar:30}] {pos}/{len} {elapsed}/{eta}")
-                .expect("static template")
-                .progress_chars("=> "),
+            ProgressStyle::with_template(
+                "  {prefix:>12} {msg:<24} [{bar:30}] {pos}/{len} {elapsed}/{eta}",
+            )
+            .expect("static template")
+            .progress_chars("=> "),
         );
         pb.set_prefix(self.name);
         pb.set_message(what.to_string());

@@ -25,7 +25,12 @@ static FONT_ONCE: Once = Once::new();
 /// Registers the bundled font with plotters (idempotent).
 pub fn init_font() {
     FONT_ONCE.call_once(|| {
-        for style in [FontStyle::Normal, FontStyle::Bold, FontStyle::Italic, FontStyle::Oblique] {
+        for style in [
+            FontStyle::Normal,
+            FontStyle::Bold,
+            FontStyle::Italic,
+            FontStyle::Oblique,
+        ] {
             // A bundled, known-good font cannot fail to parse.
             let _ = plotters::style::register_font(FAMILY, style, FONT);
         }
@@ -58,7 +63,11 @@ pub fn color(i: usize) -> RGBColor {
 
 /// A perceptually ordered colour for `t ∈ [0, 1]` (a viridis approximation).
 pub fn viridis(t: f64) -> RGBColor {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     const STOPS: [(f64, f64, f64); 5] = [
         (68.0, 1.0, 84.0),
         (59.0, 82.0, 139.0),
@@ -88,11 +97,19 @@ pub struct Axis {
 impl Axis {
     /// A linear axis with a label.
     pub fn lin(label: &str) -> Self {
-        Axis { label: label.into(), log: false, range: None }
+        Axis {
+            label: label.into(),
+            log: false,
+            range: None,
+        }
     }
     /// A log axis with a label.
     pub fn log(label: &str) -> Self {
-        Axis { label: label.into(), log: true, range: None }
+        Axis {
+            label: label.into(),
+            log: true,
+            range: None,
+        }
     }
     /// The same axis with a fixed range (data units).
     pub fn range(mut self, lo: f64, hi: f64) -> Self {
@@ -139,15 +156,33 @@ pub struct Series {
 impl Series {
     /// A solid line.
     pub fn line(label: &str, points: Vec<(f64, f64)>, color: RGBColor) -> Self {
-        Series { label: Some(label.into()), points, color, style: Style::Line, width: 2 }
+        Series {
+            label: Some(label.into()),
+            points,
+            color,
+            style: Style::Line,
+            width: 2,
+        }
     }
     /// A dashed line.
     pub fn dashed(label: &str, points: Vec<(f64, f64)>, color: RGBColor) -> Self {
-        Series { label: Some(label.into()), points, color, style: Style::Dashed, width: 2 }
+        Series {
+            label: Some(label.into()),
+            points,
+            color,
+            style: Style::Dashed,
+            width: 2,
+        }
     }
     /// Points.
     pub fn points(label: &str, points: Vec<(f64, f64)>, color: RGBColor) -> Self {
-        Series { label: Some(label.into()), points, color, style: Style::Points, width: 3 }
+        Series {
+            label: Some(label.into()),
+            points,
+            color,
+            style: Style::Points,
+            width: 3,
+        }
     }
     /// The same series without a legend entry.
     pub fn unlabelled(mut self) -> Self {
@@ -238,7 +273,11 @@ impl Chart {
     }
     /// Adds a text label.
     pub fn label(mut self, at: (f64, f64), text: &str, color: RGBColor) -> Self {
-        self.labels.push(Label { at, text: text.into(), color });
+        self.labels.push(Label {
+            at,
+            text: text.into(),
+            color,
+        });
         self
     }
 
@@ -264,9 +303,20 @@ impl Chart {
         };
         let cells_x = self.cells.iter().flat_map(|c| [c.x.0, c.x.1]);
         let cells_y = self.cells.iter().flat_map(|c| [c.y.0, c.y.1]);
-        let xs = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).chain(cells_x);
-        let ys = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)).chain(cells_y);
-        (fit(&self.x, &mut xs.collect::<Vec<_>>().into_iter()), fit(&self.y, &mut ys.collect::<Vec<_>>().into_iter()))
+        let xs = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0))
+            .chain(cells_x);
+        let ys = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .chain(cells_y);
+        (
+            fit(&self.x, &mut xs.collect::<Vec<_>>().into_iter()),
+            fit(&self.y, &mut ys.collect::<Vec<_>>().into_iter()),
+        )
     }
 }
 
@@ -330,14 +380,22 @@ impl Draw for Chart {
             .map_err(pe)?;
 
         if let Some(c) = &self.cells {
-            let (cx0, cx1) = (self.x.map(c.x.0).unwrap_or(x0), self.x.map(c.x.1).unwrap_or(x1));
-            let (cy0, cy1) = (self.y.map(c.y.0).unwrap_or(y0), self.y.map(c.y.1).unwrap_or(y1));
+            let (cx0, cx1) = (
+                self.x.map(c.x.0).unwrap_or(x0),
+                self.x.map(c.x.1).unwrap_or(x1),
+            );
+            let (cy0, cy1) = (
+                self.y.map(c.y.0).unwrap_or(y0),
+                self.y.map(c.y.1).unwrap_or(y1),
+            );
             let (dx, dy) = ((cx1 - cx0) / c.nx as f64, (cy1 - cy0) / c.ny as f64);
-            let rects = (0..c.ny).flat_map(|iy| (0..c.nx).map(move |ix| (ix, iy))).filter_map(|(ix, iy)| {
-                let col = c.colors.get(iy * c.nx + ix).copied().flatten()?;
-                let (a, b) = (cx0 + ix as f64 * dx, cy0 + iy as f64 * dy);
-                Some(Rectangle::new([(a, b), (a + dx, b + dy)], col.filled()))
-            });
+            let rects = (0..c.ny)
+                .flat_map(|iy| (0..c.nx).map(move |ix| (ix, iy)))
+                .filter_map(|(ix, iy)| {
+                    let col = c.colors.get(iy * c.nx + ix).copied().flatten()?;
+                    let (a, b) = (cx0 + ix as f64 * dx, cy0 + iy as f64 * dy);
+                    Some(Rectangle::new([(a, b), (a + dx, b + dy)], col.filled()))
+                });
             chart.draw_series(rects).map_err(pe)?;
             for (name, col) in &c.legend {
                 let col = *col;
@@ -345,13 +403,18 @@ impl Draw for Chart {
                     .draw_series(std::iter::empty::<Circle<(f64, f64), u32>>())
                     .map_err(pe)?
                     .label(name.as_str())
-                    .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], col.filled()));
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 6), (x + 14, y + 6)], col.filled())
+                    });
             }
         }
 
         for s in &self.series {
-            let mapped: Vec<Option<(f64, f64)>> =
-                s.points.iter().map(|&(x, y)| Some((self.x.map(x)?, self.y.map(y)?))).collect();
+            let mapped: Vec<Option<(f64, f64)>> = s
+                .points
+                .iter()
+                .map(|&(x, y)| Some((self.x.map(x)?, self.y.map(y)?)))
+                .collect();
             // Split at unmappable points so NaN or non-positive log data break the line.
             let segments: Vec<Vec<(f64, f64)>> = mapped
                 .split(|p| p.is_none())
@@ -370,11 +433,17 @@ impl Draw for Chart {
                         .draw_series(DashedLineSeries::new(seg, 8, 5, color.stroke_width(width)))
                         .map_err(pe)?,
                     Style::Points => chart
-                        .draw_series(seg.into_iter().map(|p| Circle::new(p, width, color.filled())))
+                        .draw_series(
+                            seg.into_iter()
+                                .map(|p| Circle::new(p, width, color.filled())),
+                        )
                         .map_err(pe)?,
                     Style::LinePoints => {
                         chart
-                            .draw_series(seg.iter().map(|&p| Circle::new(p, width + 1, color.filled())))
+                            .draw_series(
+                                seg.iter()
+                                    .map(|&p| Circle::new(p, width + 1, color.filled())),
+                            )
                             .map_err(pe)?;
                         chart
                             .draw_series(LineSeries::new(seg, color.stroke_width(width)))
@@ -384,12 +453,20 @@ impl Draw for Chart {
                 if first {
                     if let Some(label) = &s.label {
                         let style = s.style;
-                        anno.label(label.as_str()).legend(move |(x, y)| -> DynElement<'static, _, _> {
-                            match style {
-                                Style::Points => Circle::new((x + 10, y), 4, color.filled()).into_dyn(),
-                                _ => PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3)).into_dyn(),
-                            }
-                        });
+                        anno.label(label.as_str()).legend(
+                            move |(x, y)| -> DynElement<'static, _, _> {
+                                match style {
+                                    Style::Points => {
+                                        Circle::new((x + 10, y), 4, color.filled()).into_dyn()
+                                    }
+                                    _ => PathElement::new(
+                                        vec![(x, y), (x + 20, y)],
+                                        color.stroke_width(3),
+                                    )
+                                    .into_dyn(),
+                                }
+                            },
+                        );
                     }
                     first = false;
                 }
@@ -399,7 +476,11 @@ impl Draw for Chart {
         for l in &self.labels {
             if let (Some(x), Some(y)) = (self.x.map(l.at.0), self.y.map(l.at.1)) {
                 chart
-                    .draw_series(std::iter::once(Text::new(l.text.clone(), (x, y), (FAMILY, 15).into_font().color(&l.color))))
+                    .draw_series(std::iter::once(Text::new(
+                        l.text.clone(),
+                        (x, y),
+                        (FAMILY, 15).into_font().color(&l.color),
+                    )))
                     .map_err(pe)?;
             }
         }
@@ -447,7 +528,12 @@ impl Draw for Grid<'_> {
 }
 
 /// Writes `DIR/<scene><suffix>.svg` and `.png` of `picture` at `size` pixels.
-pub fn save_custom(ctx: &mut Ctx, suffix: &str, size: (u32, u32), picture: &impl Draw) -> anyhow::Result<()> {
+pub fn save_custom(
+    ctx: &mut Ctx,
+    suffix: &str,
+    size: (u32, u32),
+    picture: &impl Draw,
+) -> anyhow::Result<()> {
     init_font();
     let svg = ctx.path(suffix, "svg");
     {
@@ -469,7 +555,13 @@ pub fn save_custom(ctx: &mut Ctx, suffix: &str, size: (u32, u32), picture: &impl
 }
 
 /// Writes a grid of charts (`rows × cols`) as SVG and PNG; each panel is about 560 × 420 pixels.
-pub fn save(ctx: &mut Ctx, suffix: &str, rows: usize, cols: usize, charts: &[Chart]) -> anyhow::Result<()> {
+pub fn save(
+    ctx: &mut Ctx,
+    suffix: &str,
+    rows: usize,
+    cols: usize,
+    charts: &[Chart],
+) -> anyhow::Result<()> {
     let size = (560 * cols.max(1) as u32, 420 * rows.max(1) as u32);
     save_custom(ctx, suffix, size, &Grid { rows, cols, charts })
 }
@@ -484,6 +576,64 @@ mod tests {
         assert_eq!(tick_label(true, 0.0), "1");
         assert_eq!(tick_label(false, 0.25), "0.25");
         assert_eq!(tick_label(false, 3.0), "3");
+    }
+
+    #[test]
+    fn every_chart_feature_draws_to_svg() {
+        let cells = CellMap {
+            x: (1e-4, 10.0),
+            y: (0.0, 2.0),
+            nx: 3,
+            ny: 2,
+            colors: vec![
+                Some(color(0)),
+                None,
+                Some(color(1)),
+                Some(viridis(0.5)),
+                None,
+                None,
+            ],
+            legend: vec![("l = 2".into(), color(0))],
+        };
+        let mut chart = Chart::new(
+            "title κ̃_R",
+            Axis::log("κ̃_R"),
+            Axis::lin("|γ̃_R|").range(0.0, 2.0),
+        )
+        .with(Series::line(
+            "solid",
+            vec![(1e-3, 0.5), (f64::NAN, 0.7), (1.0, 1.5), (2.0, 1.0)],
+            color(2),
+        ))
+        .with(Series::dashed(
+            "dashed",
+            vec![(1e-3, 1.0), (1.0, 0.2)],
+            color(3),
+        ))
+        .with(Series::points("points", vec![(0.1, 0.1), (-1.0, 0.3)], color(4)).unlabelled())
+        .label((0.01, 1.8), "marker", BLACK);
+        chart.cells = Some(cells);
+        chart.legend = Legend::LowerLeft;
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (560, 420)).into_drawing_area();
+            root.fill(&WHITE).unwrap();
+            Grid {
+                rows: 1,
+                cols: 1,
+                charts: std::slice::from_ref(&chart),
+            }
+            .draw(&root)
+            .unwrap();
+            root.present().unwrap();
+        }
+        for text in ["title", "solid", "dashed", "l = 2", "marker", "1e-2"] {
+            assert!(svg.contains(text), "SVG lacks {text}");
+        }
+        assert!(
+            !svg.contains(">points<"),
+            "unlabelled series must stay out of the legend"
+        );
     }
 
     #[test]

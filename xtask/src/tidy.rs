@@ -14,7 +14,10 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("elastocap-dispersion", &["elastocap-special"]),
     ("elastocap-shape", &["elastocap-special"]),
     ("elastocap-mesh", &[]),
-    ("elastocap-springs", &["elastocap-special", "elastocap-shape", "elastocap-mesh"]),
+    (
+        "elastocap-springs",
+        &["elastocap-special", "elastocap-shape", "elastocap-mesh"],
+    ),
 ];
 
 /// Runs the checks; errors list every violation.
@@ -24,7 +27,10 @@ pub fn run() -> anyhow::Result<()> {
         .output()
         .context("cargo metadata")?;
     if !out.status.success() {
-        bail!("cargo metadata failed: {}", String::from_utf8_lossy(&out.stderr));
+        bail!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
     let meta: Value = serde_json::from_slice(&out.stdout)?;
     let violations = check(&meta);
@@ -47,24 +53,34 @@ fn check(meta: &Value) -> Vec<String> {
         let manifest = p["manifest_path"].as_str().unwrap_or("");
         let is_lib = manifest.contains("/crates/");
         if is_lib && !name.starts_with("elastocap-") {
-            v.push(format!("{name}: crates under crates/ are named elastocap-<concept>"));
+            v.push(format!(
+                "{name}: crates under crates/ are named elastocap-<concept>"
+            ));
         }
         if is_lib && !manifest.ends_with(&format!("/crates/{name}/Cargo.toml")) {
-            v.push(format!("{name}: the directory name must equal the package name"));
+            v.push(format!(
+                "{name}: the directory name must equal the package name"
+            ));
         }
         for d in p["dependencies"].as_array().into_iter().flatten() {
             let dep = d["name"].as_str().unwrap_or("");
             let normal = d["kind"].is_null();
             if is_lib && normal && APP_ONLY.contains(&dep) {
-                v.push(format!("{name} depends on {dep}, which belongs in xtask only"));
+                v.push(format!(
+                    "{name} depends on {dep}, which belongs in xtask only"
+                ));
             }
             if dep == "xtask" {
-                v.push(format!("{name} depends on xtask; nothing sits on top of xtask"));
+                v.push(format!(
+                    "{name} depends on xtask; nothing sits on top of xtask"
+                ));
             }
             if is_lib && normal && dep.starts_with("elastocap-") {
                 match ALLOWED.iter().find(|(n, _)| *n == name) {
                     Some((_, ok)) if ok.contains(&dep) => {}
-                    Some(_) => v.push(format!("{name} may not depend on {dep} (dependencies point one way)")),
+                    Some(_) => v.push(format!(
+                        "{name} may not depend on {dep} (dependencies point one way)"
+                    )),
                     None => v.push(format!("{name} is not listed in tidy's dependency rules")),
                 }
             }

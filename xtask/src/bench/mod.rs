@@ -7,10 +7,10 @@ use serde::Serialize;
 
 mod dispersion;
 mod mesh;
-mod shape;
-mod special;
 /// Markdown and plot output.
 pub mod report;
+mod shape;
+mod special;
 
 /// One measurement: a method at one setting of its accuracy knob.
 #[derive(Clone, Debug, Serialize)]
@@ -42,8 +42,11 @@ pub struct BenchOpts {
     pub python: bool,
 }
 
+/// One area's benchmark entry point.
+pub type AreaFn = fn(&BenchOpts) -> anyhow::Result<Vec<Row>>;
+
 /// Every area's benchmark entry points.
-pub fn areas() -> Vec<(&'static str, fn(&BenchOpts) -> anyhow::Result<Vec<Row>>)> {
+pub fn areas() -> Vec<(&'static str, AreaFn)> {
     vec![
         ("special", special::run),
         ("dispersion", dispersion::run),

@@ -11,7 +11,10 @@ use std::path::Path;
 pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
     let dir = report.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
-    let stem = report.file_stem().and_then(|s| s.to_str()).unwrap_or("error-vs-runtime");
+    let stem = report
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("error-vs-runtime");
     let (commit, dirty) = crate::ctx::git_state();
     let mut md = String::new();
     writeln!(md, "# Error against run time\n")?;
@@ -23,7 +26,9 @@ pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
         if quick { " --quick" } else { "" },
         commit.as_deref().unwrap_or("unknown"),
         if dirty == Some(true) { " (dirty)" } else { "" },
-        std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
     )?;
     let mut by_area: BTreeMap<&str, Vec<&Row>> = BTreeMap::new();
     for r in rows {
@@ -32,7 +37,10 @@ pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
     for (area, rows) in &by_area {
         writeln!(md, "## {area}\n")?;
         writeln!(md, "![error vs time]({stem}-{area}.svg)\n")?;
-        writeln!(md, "| method | knob | value | error | error measure | seconds | note |")?;
+        writeln!(
+            md,
+            "| method | knob | value | error | error measure | seconds | note |"
+        )?;
         writeln!(md, "|---|---|---:|---:|---|---:|---|")?;
         for r in rows {
             writeln!(
@@ -45,9 +53,16 @@ pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
         // One series per method: error against seconds.
         let mut methods: BTreeMap<&str, Vec<(f64, f64)>> = BTreeMap::new();
         for r in rows {
-            methods.entry(r.method.as_str()).or_default().push((r.seconds, r.error.max(1e-17)));
+            methods
+                .entry(r.method.as_str())
+                .or_default()
+                .push((r.seconds, r.error.max(1e-17)));
         }
-        let mut chart = Chart::new(&format!("{area}: error against run time"), Axis::log("seconds per call"), Axis::log("error"));
+        let mut chart = Chart::new(
+            &format!("{area}: error against run time"),
+            Axis::log("seconds per call"),
+            Axis::log("error"),
+        );
         for (i, (m, mut pts)) in methods.into_iter().enumerate() {
             pts.sort_by(|a, b| a.0.total_cmp(&b.0));
             let mut s = Series::line(m, pts, plot::color(i));
@@ -57,7 +72,10 @@ pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
         plot_area(dir, &format!("{stem}-{area}"), &chart)?;
     }
     std::fs::write(report, md)?;
-    std::fs::write(dir.join(format!("{stem}.json")), serde_json::to_string_pretty(rows)? + "\n")?;
+    std::fs::write(
+        dir.join(format!("{stem}.json")),
+        serde_json::to_string_pretty(rows)? + "\n",
+    )?;
     Ok(())
 }
 

@@ -1,0 +1,281 @@
+//! `cargo xtask`: reproduce the paper's figures, run the regression suite, benchmark error
+//! against run time, and check the workspace's own rules.
+//!
+//! The library part holds the frameworks scenes and benchmarks are written against (the scene
+//! context, the plotting helpers, the bench rows); `main.rs` only calls [`run_cli`].
+#![warn(missing_docs)]
+
+pub mod bench;
+pub mod ctx;
+pub mod plot;
+pub mod scenes;
+pub mod tidy;
+
+use anyhow::{Context, bail};
+use clap::{Parser, Subcommand};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+#[derive(Parser)]
+#[command(
+    name = "cargo xtask",
+    about = "elastocap's reproduction, regression and benchmark driver"
+)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Regenerate figures of the paper (data JSON + SVG + PNG). All scenes when none is named.
+    Reproduce {
+        /// Scene names (see `cargo xtask list`), or `all`.
+        scenes: Vec<String>,
+        /// Coarse settings that still exercise every code path.
+        #[arg(long)]
+        quick: bool,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Do not draw progress bars.
+        #[arg(long)]
+        no_progress: bool,
+    },
+    /// List the scenes and the paper figure each reproduces.
+    List,
+    /// Run the cross-crate regression suite (tests/data/regression.json).
+    Regress {
+        /// Only checks whose id starts with one of these prefixes.
+        filters: Vec<String>,
+        /// Print a JSON array instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Rewrite the expected values with the computed ones.
+        #[arg(long)]
+        bless: bool,
+    },
+    /// Error against run time for every method with an accuracy knob; writes docs/error-vs-runtime.md.
+    Bench {
+        /// Only these areas (special, dispersion, shape, mesh).
+        areas: Vec<String>,
+        /// Fewer repetitions and smaller problems.
+        #[arg(long)]
+        quick: bool,
+        /// Also run the Python comparisons (SciPy, gmsh) in a virtual environment under target/.
+        #[arg(long)]
+        python: bool,
+        /// Where the markdown report goes.
+        #[arg(long, default_value = "docs/error-vs-runtime.md")]
+        report: PathBuf,
+    },
+    /// Check the workspace's structural rules (dependency direction, no plotting in libraries).
+    Tidy,
+    /// fmt, clippy, test, doc, tidy, regress and reproduce --quick in one go.
+    Ci,
+}
+
+/// Parses the command line and runs the subcommand.
+pub fn run_cli() -> anyhow::Result<()> {
+    let cli = Cli::parse();
+    std::env::set_current_dir(workspace_root()).context("cannot enter the workspace root")?;
+    match cli.cmd {
+        Cmd::Reproduce {
+            scenes,
+            quick,
+            out,
+            no_progress,
+        } => reproduce(&scenes, quick, &out, !no_progress),
+        Cmd::List => {
+            println!("{:<22} {:<16} about", "scene", "figure");
+            for s in scenes::all() {
+                println!("{:<22} {:<16} {}", s.name, s.figure, s.about);
+            }
+            Ok(())
+        }
+        Cmd::Regress {
+            filters,
+            json,
+            bless,
+        } => regress(&filters, json, bless),
+        Cmd::Bench {
+            areas,
+            quick,
+            python,
+            report,
+        } => bench_main(&areas, quick, python, &report),
+        Cmd::Tidy => tidy::run(),
+        Cmd::Ci => ci(),
+    }
+}
+
+fn workspace_root() -> PathBuf {
+    // xtask lives one level below the workspace root.
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn reproduce(names: &[String], quick: bool, out: &Path, progress: bool) -> anyhow::Result<()> {
+    let all = scenes::all();
+    let selected: Vec<&scenes::Scene> = if names.is_empty() || names.iter().any(|n| n == "all") {
+        all.iter().collect()
+    } else {
+        let mut v = Vec::new();
+        for n in names {
+            match all.iter().find(|s| s.name == n) {
+                Some(s) => v.push(s),
+                None => {
+                    let valid: Vec<&str> = all.iter().map(|s| s.name).collect();
+                    bail!(
+                        "unknown scene `{n}`; valid scenes: {} (or `all`)",
+                        valid.join(", ")
+                    );
+                }
+            }
+        }
+        v
+    };
+    if selected.is_empty() {
+        bail!("no scenes are registered yet");
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let progress = progress && std::io::stderr().is_terminal();
+    let mut summary = Vec::new();
+    let mut failures = 0;
+    for s in selected {
+        eprintln!(
+            "scene {} ({}){}",
+            s.name,
+            s.figure,
+            if quick { " [quick]" } else { "" }
+        );
+        let mut ctx = ctx::Ctx::new(s.name, s.figure, quick, out, progress);
+        let result = (s.run)(&mut ctx).and_then(|()| ctx.finish());
+        match result {
+            Ok(secs) => summary.push((
+                s.name,
+                s.figure,
+                format!("{secs:.2} s"),
+                ctx.files().to_vec(),
+            )),
+            Err(e) => {
+                failures += 1;
+                eprintln!("  scene {} failed: {e:#}", s.name);
+                summary.push((s.name, s.figure, "FAILED".into(), ctx.files().to_vec()));
+            }
+        }
+    }
+    println!("\n{:<22} {:<14} {:>10}  files", "scene", "figure", "time");
+    for (name, fig, time, files) in &summary {
+        let files: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
+        println!("{name:<22} {fig:<14} {time:>10}  {}", files.join(" "));
+    }
+    if failures > 0 {
+        bail!("{failures} scene(s) failed");
+    }
+    Ok(())
+}
+
+fn regress(filters: &[String], json: bool, bless: bool) -> anyhow::Result<()> {
+    use elastocap_tests::regression;
+    if bless {
+        let changed = regression::bless().map_err(anyhow::Error::msg)?;
+        eprintln!(
+            "!!! --bless REWROTE {} with computed values: {} changed",
+            regression::data_path().display(),
+            changed.len()
+        );
+        for (id, old, new) in &changed {
+            eprintln!("!!!   {id}: {old:e} -> {new:e}");
+        }
+        eprintln!(
+            "!!! Expected values must come from independent sources; review the diff before committing."
+        );
+        return Ok(());
+    }
+    let outcomes = regression::run(filters).map_err(anyhow::Error::msg)?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&outcomes)?);
+    } else {
+        println!(
+            "{:<44} {:>22} {:>22} {:>9} {:>9}  {:<4}  source",
+            "id", "value", "expected", "abs_tol", "rel_tol", "ok"
+        );
+        for o in &outcomes {
+            println!(
+                "{:<44} {:>22.15e} {:>22.15e} {:>9.1e} {:>9.1e}  {:<4}  {}{}",
+                o.id,
+                o.value,
+                o.expected,
+                o.abs_tol,
+                o.rel_tol,
+                if o.pass { "ok" } else { "FAIL" },
+                o.source,
+                o.error
+                    .as_ref()
+                    .map(|e| format!(" [{e}]"))
+                    .unwrap_or_default()
+            );
+        }
+    }
+    let failed = outcomes.iter().filter(|o| !o.pass).count();
+    eprintln!("{} passed, {} failed", outcomes.len() - failed, failed);
+    if outcomes.is_empty() {
+        bail!("no regression checks matched");
+    }
+    if failed > 0 {
+        bail!("{failed} regression check(s) failed");
+    }
+    Ok(())
+}
+
+fn bench_main(areas: &[String], quick: bool, python: bool, report: &Path) -> anyhow::Result<()> {
+    let opts = bench::BenchOpts { quick, python };
+    let known = bench::areas();
+    for a in areas {
+        if !known.iter().any(|(n, _)| n == a) {
+            let names: Vec<&str> = known.iter().map(|(n, _)| *n).collect();
+            bail!("unknown bench area `{a}`; valid: {}", names.join(", "));
+        }
+    }
+    let mut rows = Vec::new();
+    for (name, run) in known {
+        if !areas.is_empty() && !areas.iter().any(|a| a == name) {
+            continue;
+        }
+        eprintln!("bench {name}");
+        rows.extend(run(&opts).with_context(|| format!("bench area {name}"))?);
+    }
+    bench::report::write(&rows, report, quick)?;
+    println!("wrote {} rows to {}", rows.len(), report.display());
+    Ok(())
+}
+
+fn ci() -> anyhow::Result<()> {
+    let steps: &[&[&str]] = &[
+        &["fmt", "--all", "--check"],
+        &[
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ],
+        &["test", "--workspace"],
+        &["doc", "--workspace", "--no-deps"],
+    ];
+    for args in steps {
+        eprintln!("$ cargo {}", args.join(" "));
+        let status = Command::new(env!("CARGO")).args(*args).status()?;
+        if !status.success() {
+            bail!("cargo {} failed", args.join(" "));
+        }
+    }
+    tidy::run()?;
+    regress(&[], false, false)?;
+    reproduce(&[], true, Path::new("out/quick"), false)
+}
