@@ -6,4 +6,5 @@
 pub mod cylinder;
 mod error;
 
+pub use cylinder::{Cone, CylinderConvention, cylinder_stretch};
 pub use error::Error;

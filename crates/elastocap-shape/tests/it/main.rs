@@ -1,1 +1,3 @@
 //! Integration tests of elastocap-shape (one binary; modules are added beside this file).
+
+mod cylinder;
