@@ -1,6 +1,34 @@
 //! Special functions for active elastocapillarity.
 //!
-//! Contract (see `docs/ARCHITECTURE.md`): spherical Bessel functions of complex argument,
-//! `₀F₁`, the removable-singularity-safe ellipsoid building blocks, Gauss–Legendre
-//! quadrature and real spherical harmonics.
+//! * [`spherical_jn`], [`spherical_jn_real`], [`spherical_jn_ratio`]: spherical Bessel functions
+//!   of the first kind for complex argument (Eq. DispersionSphere), and [`spherical_in`],
+//!   [`spherical_in_scaled`] for imaginary frequencies `ω = iσ` (unstable modes).
+//! * [`hyp0f1`]: `₀F₁(; b; x)`, the entire form `j_l(ω) = ω^l/(2l+1)!! ₀F₁(; l+3/2; −ω²/4)`
+//!   used with the trivial `ω → 0` factor of Eq. (DispersionSphere) removed.
+//! * [`asin_sqrt_ratio`], [`atanh_sqrt_ratio`] and their Taylor coefficients: the
+//!   removable-singularity-safe pieces of Eq. (AEllipsoid) and Eq. (Fbend).
+//! * [`GaussLegendre`] quadrature and [`real_spherical_harmonic`].
+//!
+//! NaN in gives NaN out; no function panics on any argument.
 #![warn(missing_docs)]
+
+mod bessel;
+mod ellipsoid;
+mod error;
+mod harmonics;
+mod hyp;
+mod quadrature;
+mod scale;
+
+pub use bessel::{
+    spherical_in, spherical_in_scaled, spherical_jn, spherical_jn_ratio, spherical_jn_real,
+};
+pub use ellipsoid::{
+    asin_sqrt_ratio, asin_sqrt_ratio_taylor, atanh_sqrt_ratio, atanh_sqrt_ratio_taylor,
+    try_asin_sqrt_ratio_taylor, try_atanh_sqrt_ratio_taylor,
+};
+pub use error::Error;
+pub use harmonics::real_spherical_harmonic;
+pub use hyp::{hyp0f1, try_hyp0f1};
+pub use num_complex::Complex64;
+pub use quadrature::{GAUSS_LEGENDRE_MAX_N, GaussLegendre};

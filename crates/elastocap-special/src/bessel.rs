@@ -1,0 +1,502 @@
+//! Spherical Bessel functions of the first kind, `j_l(z)` for complex `z`, and the modified
+//! function `i_l(x)`.
+//!
+//! # Regimes
+//!
+//! | regime | method | why it is stable there |
+//! |---|---|---|
+//! | `|z|² ≤ l + 3/2` | power series `j_l(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)` | terms shrink at once; cancellation costs at most a factor `e^{1/2}` |
+//! | `l ≤ 1` otherwise | closed forms `sin z/z`, `(sin z/z − cos z)/z` | `|z| > 1.2`, so no cancellation beyond a factor ~3 |
+//! | `(l+1)² ≤ |z|/2` | forward recurrence from `j_0`, `j_1` | both solutions grow alike; error gain ≲ `e^{l²/|z|}` ≤ 1.7 |
+//! | real `x`, `l < |x|` | forward recurrence (real fast path) | oscillatory region: neutral stability |
+//! | otherwise | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows |
+//!
+//! Large `|Im z|`: `|j_l(z)| ~ e^{|Im z|}/(2|z|)`, so `sin z`, `cos z` are evaluated scaled by
+//! `e^{−|Im z|}`, the recurrences carry a separate power-of-two exponent, and the scale is
+//! restored once at the end: the result is `inf` only if the true value exceeds `f64::MAX`
+//! and underflows (gradually) to `0` only if the true value is below the smallest subnormal.
+//!
+//! NaN in any argument gives NaN out; nothing here panics.
+
+use crate::scale::{exponent, ldexp, mul_exp2, mul_exp2_c};
+use num_complex::Complex64;
+
+const EPS: f64 = f64::EPSILON;
+/// Rescale the recurrences when a component exceeds 2^RESCALE_BITS.
+const RESCALE_BITS: i64 = 500;
+const TINY: f64 = 1e-300;
+
+fn big_c(z: Complex64) -> f64 {
+    z.re.abs().max(z.im.abs())
+}
+
+fn nan_c() -> Complex64 {
+    Complex64::new(f64::NAN, f64::NAN)
+}
+
+/// Spherical Bessel function of the first kind `j_l(z)` for complex `z`.
+///
+/// `j_l(z) = √(π/(2z)) J_{l+1/2}(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)`, the radial
+/// function of Eq. (DispersionSphere) of the paper (`j_l(ω̃_R)`, `j_{l+1}(ω̃_R)`).
+///
+/// Valid for every `l ≥ 0` and every complex `z`; relative error ≤ 1e-13 against 30-digit
+/// references for `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`, `|Im z| ≤ 700` away from zeros (see the
+/// module docs for the regimes). Returns `inf` components only where the true value exceeds
+/// `f64::MAX` and `0` where it underflows. NaN in gives NaN out.
+///
+/// ```
+/// use elastocap_special::spherical_jn;
+/// use num_complex::Complex64;
+/// // mpmath: sqrt(pi/2/z)*besselj(2.5, z) at z = 1+2i
+/// let v = spherical_jn(2, Complex64::new(1.0, 2.0));
+/// let want = Complex64::new(-0.15013127056923784, 0.38603772637600963);
+/// assert!((v - want).norm() < 1e-14 * want.norm());
+/// ```
+pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
+    if z.re.is_nan() || z.im.is_nan() {
+        return nan_c();
+    }
+    if z.re.is_infinite() || z.im.is_infinite() {
+        // Bounded only on the real axis, where it tends to 0.
+        return if z.im == 0.0 {
+            Complex64::new(0.0, 0.0)
+        } else {
+            nan_c()
+        };
+    }
+    if z == Complex64::new(0.0, 0.0) {
+        return if l == 0 {
+            Complex64::new(1.0, 0.0)
+        } else {
+            Complex64::new(0.0, 0.0)
+        };
+    }
+    let lf = f64::from(l);
+    let r2 = z.norm_sqr();
+    if r2 <= lf + 1.5 {
+        return series_c(l, z, false);
+    }
+    let (j0s, j1s) = j01_scaled(z);
+    let ay = z.im.abs();
+    match l {
+        0 => return mul_exp2_c(j0s, ay, 0),
+        1 => return mul_exp2_c(j1s, ay, 0),
+        _ => {}
+    }
+    let absz = r2.sqrt();
+    if (lf + 1.0) * (lf + 1.0) <= 0.5 * absz {
+        let (jl, _) = forward_c(l, z, j0s, j1s);
+        return mul_exp2_c(jl, ay, 0);
+    }
+    let r = ratio_cf_c(l, z);
+    let (f0, f1, e) = backward_c(l, z, r);
+    let m = if j0s.norm_sqr() >= j1s.norm_sqr() {
+        j0s / f0
+    } else {
+        j1s / f1
+    };
+    mul_exp2_c(m, ay, -e)
+}
+
+/// Ratio `j_{l+1}(z)/j_l(z)` of consecutive spherical Bessel functions.
+///
+/// Evaluated by the continued fraction
+/// `j_{l+1}/j_l = z/((2l+3) − z²/((2l+5) − z²/((2l+7) − …)))` (modified Lentz), which never
+/// overflows even when `j_l` itself does; it is the quantity entering Eq. (DispersionSphere)
+/// after division by `j_l`. Finite wherever `j_l(z) ≠ 0`; at a zero of `j_l` a huge value
+/// (~1e300) is returned. `0` at `z = 0`; NaN in gives NaN out.
+///
+/// ```
+/// use elastocap_special::spherical_jn_ratio;
+/// use num_complex::Complex64;
+/// // j_1(2)/j_0(2) = (sin 2/4 − cos 2/2)/(sin 2/2)
+/// let x = 2.0_f64;
+/// let want = (x.sin() / (x * x) - x.cos() / x) / (x.sin() / x);
+/// let v = spherical_jn_ratio(0, Complex64::new(x, 0.0));
+/// assert!((v.re - want).abs() < 1e-15 && v.im == 0.0);
+/// ```
+pub fn spherical_jn_ratio(l: u32, z: Complex64) -> Complex64 {
+    if z.re.is_nan() || z.im.is_nan() || z.re.is_infinite() || z.im.is_infinite() {
+        return nan_c();
+    }
+    if z == Complex64::new(0.0, 0.0) {
+        return Complex64::new(0.0, 0.0);
+    }
+    let lf = f64::from(l);
+    let absz = z.norm();
+    if (lf + 2.0) * (lf + 2.0) <= 0.5 * absz {
+        // Huge |z|: the fraction would need ~|z| terms; forward recurrence is stable here.
+        let (j0s, j1s) = j01_scaled(z);
+        if l == 0 {
+            return j1s / j0s;
+        }
+        let (jl, jl1) = forward_c(l, z, j0s, j1s);
+        return jl1 / jl;
+    }
+    ratio_cf_c(l, z)
+}
+
+/// Real-argument fast path of [`spherical_jn`]: `j_l(x)` for real `x`.
+///
+/// Same definition and accuracy as [`spherical_jn`] restricted to the real axis (Eq.
+/// (DispersionSphere) for real frequencies), with forward recurrence for `l < |x|`.
+/// `j_l(−x) = (−1)^l j_l(x)`. NaN in gives NaN out; `j_l(±∞) = 0`.
+///
+/// ```
+/// use elastocap_special::spherical_jn_real;
+/// // mpmath: sqrt(pi/10)*besselj(3.5, 5)
+/// let v = spherical_jn_real(3, 5.0);
+/// assert!((v - 0.22982061816429601).abs() < 1e-15);
+/// ```
+pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
+    if x.is_nan() {
+        return f64::NAN;
+    }
+    if x.is_infinite() {
+        return 0.0;
+    }
+    if x == 0.0 {
+        return if l == 0 { 1.0 } else { 0.0 };
+    }
+    if x < 0.0 {
+        let v = spherical_jn_real(l, -x);
+        return if l % 2 == 0 { v } else { -v };
+    }
+    let lf = f64::from(l);
+    if x * x <= lf + 1.5 {
+        return series_r(l, x, -1.0);
+    }
+    let (s, c) = x.sin_cos();
+    let j0 = s / x;
+    let j1 = (j0 - c) / x;
+    match l {
+        0 => return j0,
+        1 => return j1,
+        _ => {}
+    }
+    if lf < x {
+        let (mut a, mut b) = (j0, j1);
+        let inv = 1.0 / x;
+        for k in 1..l {
+            let nb = f64::from(2 * k + 1) * inv * b - a;
+            a = b;
+            b = nb;
+        }
+        return b;
+    }
+    let r = ratio_cf_r(l, x, -1.0);
+    let (f0, f1, e) = backward_r(l, x, r, -1.0);
+    let m = if j0.abs() >= j1.abs() {
+        j0 / f0
+    } else {
+        j1 / f1
+    };
+    ldexp(m, -e)
+}
+
+/// Modified spherical Bessel function of the first kind `i_l(x)` for real `x`.
+///
+/// `i_l(x) = √(π/(2x)) I_{l+1/2}(x) = (−i)^l j_l(i x) = x^l/(2l+1)!! · ₀F₁(; l+3/2; x²/4)`:
+/// the radial function of Eq. (DispersionSphere) for unstable modes `ω̃_R = iσ`.
+/// Grows like `e^{|x|}/(2|x|)`; overflows to `inf` only for `|x| ≳ 716`. See
+/// [`spherical_in_scaled`] for the overflow-free form. `i_l(−x) = (−1)^l i_l(x)`; NaN in gives NaN out.
+///
+/// ```
+/// use elastocap_special::spherical_in;
+/// // i_0(x) = sinh x / x
+/// let v = spherical_in(0, 3.0);
+/// assert!((v - 3.0_f64.sinh() / 3.0).abs() < 1e-15 * v);
+/// ```
+pub fn spherical_in(l: u32, x: f64) -> f64 {
+    if x.is_nan() {
+        return f64::NAN;
+    }
+    let (m, e) = in_scaled_parts(l, x.abs());
+    let v = mul_exp2(m, x.abs(), e);
+    if x < 0.0 && l % 2 == 1 { -v } else { v }
+}
+
+/// Exponentially scaled modified spherical Bessel function `e^{−|x|} i_l(x)`.
+///
+/// Finite for all finite `x` (≤ 1/(2|x|) for large `|x|`); see [`spherical_in`].
+///
+/// ```
+/// use elastocap_special::spherical_in_scaled;
+/// // e^{-x} sinh(x)/x → 1/(2x) for large x
+/// let v = spherical_in_scaled(0, 1000.0);
+/// assert!((v - 1.0 / 2000.0).abs() < 1e-16);
+/// ```
+pub fn spherical_in_scaled(l: u32, x: f64) -> f64 {
+    if x.is_nan() {
+        return f64::NAN;
+    }
+    if x.is_infinite() {
+        return 0.0;
+    }
+    let (m, e) = in_scaled_parts(l, x.abs());
+    let v = ldexp(m, e);
+    if x < 0.0 && l % 2 == 1 { -v } else { v }
+}
+
+/// `e^{-x} i_l(x) = m · 2^e` for `x ≥ 0`.
+fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
+    if x == 0.0 {
+        return (if l == 0 { 1.0 } else { 0.0 }, 0);
+    }
+    if x.is_infinite() {
+        return (f64::INFINITY, 0);
+    }
+    let lf = f64::from(l);
+    if x * x <= 4.0 * (lf + 1.5) {
+        // No cancellation: all terms positive. Fold e^{-x} in at the end.
+        let (m, e) = series_parts_r(l, x, 1.0);
+        return (mul_exp2(m, -x, 0), e);
+    }
+    // e^{-x} sinh x / x
+    let i0s = -(-2.0 * x).exp_m1() / (2.0 * x);
+    if l == 0 {
+        return (i0s, 0);
+    }
+    let ch = 0.5 * (1.0 + (-2.0 * x).exp());
+    let i1s = (ch - i0s) / x;
+    if l == 1 {
+        return (i1s, 0);
+    }
+    if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
+        let (mut a, mut b) = (i0s, i1s);
+        let inv = 1.0 / x;
+        for k in 1..l {
+            let nb = a - f64::from(2 * k + 1) * inv * b;
+            a = b;
+            b = nb;
+        }
+        return (b, 0);
+    }
+    let r = ratio_cf_r(l, x, 1.0);
+    let (f0, _, e) = backward_r(l, x, r, 1.0);
+    (i0s / f0, -e)
+}
+
+/// `(e^{-|Im z|} j_0(z), e^{-|Im z|} j_1(z))`.
+fn j01_scaled(z: Complex64) -> (Complex64, Complex64) {
+    let ay = z.im.abs();
+    let em = (-2.0 * ay).exp();
+    let c = 0.5 * (1.0 + em);
+    let s = (-0.5 * (-2.0 * ay).exp_m1()).copysign(z.im);
+    let (sx, cx) = z.re.sin_cos();
+    let sin_s = Complex64::new(sx * c, cx * s);
+    let cos_s = Complex64::new(cx * c, -sx * s);
+    let j0 = sin_s / z;
+    let j1 = (j0 - cos_s) / z;
+    (j0, j1)
+}
+
+/// Forward recurrence `j_{k+1} = (2k+1)/z j_k − j_{k−1}`; returns `(j_l, j_{l+1})` (scaled).
+fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, Complex64) {
+    let inv = 1.0 / z;
+    let (mut a, mut b) = (j0, j1);
+    for k in 1..=l {
+        let nb = inv * f64::from(2 * k + 1) * b - a;
+        a = b;
+        b = nb;
+    }
+    (a, b)
+}
+
+/// Power series `z^l/(2l+1)!! Σ_k (w)^k / (k! (l+3/2)_k)` with `w = −z²/4` (or `+z²/4` for
+/// `i_l`), assembled with a separate binary exponent.
+fn series_c(l: u32, z: Complex64, modified: bool) -> Complex64 {
+    let mut p = Complex64::new(1.0, 0.0);
+    let mut e: i64 = 0;
+    for k in 1..=l {
+        p = p * z / f64::from(2 * k + 1);
+        let b = big_c(p);
+        if !(1e-150..=1e150).contains(&b) {
+            let ee = exponent(b);
+            p = Complex64::new(ldexp(p.re, -ee), ldexp(p.im, -ee));
+            e += ee;
+        }
+    }
+    let sign = if modified { 1.0 } else { -1.0 };
+    let w = z * z * (0.25 * sign);
+    let bb = f64::from(l) + 0.5;
+    let mut t = Complex64::new(1.0, 0.0);
+    let mut s = t;
+    for k in 1..200u32 {
+        let kf = f64::from(k);
+        t = t * w / (kf * (bb + kf));
+        s += t;
+        if big_c(t) <= 0.25 * EPS * big_c(s) {
+            break;
+        }
+    }
+    mul_exp2_c(p * s, 0.0, e)
+}
+
+/// Real series; `sign = −1` for `j_l`, `+1` for `i_l`.
+fn series_r(l: u32, x: f64, sign: f64) -> f64 {
+    let (m, e) = series_parts_r(l, x, sign);
+    ldexp(m, e)
+}
+
+fn series_parts_r(l: u32, x: f64, sign: f64) -> (f64, i64) {
+    let mut p = 1.0_f64;
+    let mut e: i64 = 0;
+    for k in 1..=l {
+        p = p * x / f64::from(2 * k + 1);
+        let b = p.abs();
+        if !(1e-150..=1e150).contains(&b) {
+            let ee = exponent(b);
+            p = ldexp(p, -ee);
+            e += ee;
+        }
+    }
+    let w = sign * 0.25 * x * x;
+    let bb = f64::from(l) + 0.5;
+    let mut t = 1.0_f64;
+    let mut s = 1.0_f64;
+    for k in 1..400u32 {
+        let kf = f64::from(k);
+        t *= w / (kf * (bb + kf));
+        s += t;
+        if t.abs() <= 0.25 * EPS * s.abs() {
+            break;
+        }
+    }
+    (p * s, e)
+}
+
+/// Continued fraction for `j_{l+1}(z)/j_l(z)` (modified Lentz).
+///
+/// `r = z / h`, `h = b_1 + a/(b_2 + a/(b_3 + …))`, `a = −z²`, `b_i = 2l + 1 + 2i`; `h` starts
+/// from `b_1 ≥ 3`, so Lentz never needs its "tiny" guard at the start.
+fn ratio_cf_c(l: u32, z: Complex64) -> Complex64 {
+    let a = -(z * z);
+    // 1e-150: its square must not underflow inside complex division.
+    let tiny = Complex64::new(1e-150, 0.0);
+    let max_iter = 100_000 + 4 * (z.norm() as usize).min(100_000_000);
+    let b1 = 2.0 * f64::from(l) + 3.0;
+    let mut f = Complex64::new(b1, 0.0);
+    let mut c = f;
+    let mut d = Complex64::new(0.0, 0.0);
+    for i in 2..=max_iter {
+        let bi = Complex64::new(2.0 * f64::from(l) + 1.0 + 2.0 * i as f64, 0.0);
+        d = bi + a * d;
+        if big_c(d) < 1e-150 {
+            d = tiny;
+        }
+        c = bi + a / c;
+        if big_c(c) < 1e-150 {
+            c = tiny;
+        }
+        d = 1.0 / d;
+        let delta = c * d;
+        f *= delta;
+        if big_c(delta - 1.0) <= EPS {
+            break;
+        }
+    }
+    z / f
+}
+
+/// Continued fraction for `j_{l+1}/j_l` (`sign = −1`) or `i_{l+1}/i_l` (`sign = +1`), real.
+fn ratio_cf_r(l: u32, x: f64, sign: f64) -> f64 {
+    let a = sign * x * x;
+    let max_iter = 100_000 + 4 * (x as usize).min(100_000_000);
+    let b1 = 2.0 * f64::from(l) + 3.0;
+    let mut f = b1;
+    let mut c = f;
+    let mut d = 0.0;
+    for i in 2..=max_iter {
+        let bi = 2.0 * f64::from(l) + 1.0 + 2.0 * i as f64;
+        d = bi + a * d;
+        if d.abs() < TINY {
+            d = TINY;
+        }
+        c = bi + a / c;
+        if c.abs() < TINY {
+            c = TINY;
+        }
+        d = 1.0 / d;
+        let delta = c * d;
+        f *= delta;
+        if (delta - 1.0).abs() <= EPS {
+            break;
+        }
+    }
+    x / f
+}
+
+/// Backward recurrence from `(f_{l+1}, f_l) ∝ (r, 1)` down to `(f_0, f_1)`, with the
+/// common power-of-two exponent `e` such that the true multiples are `f · 2^e`.
+/// Normalised so that `f_l · 2^e = 1` overall.
+fn backward_c(l: u32, z: Complex64, r: Complex64) -> (Complex64, Complex64, i64) {
+    let inv = 1.0 / z;
+    let (mut hi, mut cur) = if big_c(r) > 1.0 {
+        (Complex64::new(1.0, 0.0), 1.0 / r)
+    } else {
+        (r, Complex64::new(1.0, 0.0))
+    };
+    let mut e: i64 = 0;
+    let scale_l = cur;
+    for k in (1..=l).rev() {
+        // f_{k−1} = (2k+1)/z f_k − f_{k+1}
+        let lo = inv * f64::from(2 * k + 1) * cur - hi;
+        hi = cur;
+        cur = lo;
+        let b = big_c(cur);
+        if b > f64::from_bits(((1023 + RESCALE_BITS) as u64) << 52) {
+            cur = Complex64::new(ldexp(cur.re, -RESCALE_BITS), ldexp(cur.im, -RESCALE_BITS));
+            hi = Complex64::new(ldexp(hi.re, -RESCALE_BITS), ldexp(hi.im, -RESCALE_BITS));
+            e += RESCALE_BITS;
+        }
+    }
+    // cur = f_0 · 2^{-e}, hi = f_1 · 2^{-e} relative to f_l = scale_l.
+    (cur / scale_l, hi / scale_l, e)
+}
+
+/// Real backward recurrence; `sign = −1` for `j`, `+1` for `i`
+/// (`i_{k−1} = i_{k+1} + (2k+1)/x i_k`).
+fn backward_r(l: u32, x: f64, r: f64, sign: f64) -> (f64, f64, i64) {
+    let inv = 1.0 / x;
+    let (mut hi, mut cur) = if r.abs() > 1.0 {
+        (1.0, 1.0 / r)
+    } else {
+        (r, 1.0)
+    };
+    let scale_l = cur;
+    let mut e: i64 = 0;
+    let thresh = f64::from_bits(((1023 + RESCALE_BITS) as u64) << 52);
+    for k in (1..=l).rev() {
+        let lo = f64::from(2 * k + 1) * inv * cur + sign * hi;
+        hi = cur;
+        cur = lo;
+        if cur.abs() > thresh {
+            cur = ldexp(cur, -RESCALE_BITS);
+            hi = ldexp(hi, -RESCALE_BITS);
+            e += RESCALE_BITS;
+        }
+    }
+    (cur / scale_l, hi / scale_l, e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_closed_forms() {
+        for &x in &[0.3, 1.0, 2.0, 5.0, 17.0, 120.0] {
+            let (s, c) = f64::sin_cos(x);
+            let j0 = s / x;
+            let j1 = s / (x * x) - c / x;
+            let j2 = (3.0 / (x * x) - 1.0) * s / x - 3.0 * c / (x * x);
+            let tol = 1e-13;
+            assert!((spherical_jn_real(0, x) - j0).abs() < tol * j0.abs().max(1e-3));
+            assert!((spherical_jn_real(1, x) - j1).abs() < tol * j1.abs().max(1e-2));
+            assert!((spherical_jn_real(2, x) - j2).abs() < 1e-12 * j2.abs().max(1e-2));
+            let zc = spherical_jn(2, Complex64::new(x, 0.0));
+            assert!((zc.re - j2).abs() < 1e-12 * j2.abs().max(1e-2));
+        }
+    }
+}
