@@ -24,7 +24,6 @@
 //! Z(R) ≈ 3(2c)^{3/4} θ^{−1} l_γ^{3/4} R^{1/4} near the tip (Eq. cusp with its prefactor).
 
 mod cone;
-mod quadrature;
 
 pub use cone::{Cone, ConePoint, CuspFit, DEFAULT_ORDER, MAX_ORDER};
 

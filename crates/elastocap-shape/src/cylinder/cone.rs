@@ -1,9 +1,9 @@
 //! The cone as a stack of stretched cylinders (Methods, "Feature sharpening": Eqs. Zintermsofz,
 //! rhointermsofz, cusp).
 
-use super::quadrature::GaussRule;
 use super::{CUSP_EXPONENT, CylinderConvention, stretch_of_x};
 use crate::Error;
+use elastocap_special::GaussLegendre;
 
 /// Largest quadrature order accepted by the cone integrator.
 pub const MAX_ORDER: usize = 512;
@@ -206,7 +206,7 @@ impl Cone {
         Ok(self.height_with(&rule, z))
     }
 
-    fn height_with(&self, rule: &GaussRule, z: f64) -> f64 {
+    fn height_with(&self, rule: &GaussLegendre, z: f64) -> f64 {
         let a = self.tip_length();
         if a == 0.0 || z == 0.0 {
             return z;
@@ -215,10 +215,14 @@ impl Cone {
         let z1 = zeta.min(1.0);
         // ∫₀^{z₁} Λ(1/q) dq with q = z₁t³: the integrand 3z₁t²Λ(1/(z₁t³)) = 3z₁^{1/3}(1 + √(1+z₁²t⁶))^{2/3}.
         let c = 3.0 * z1.cbrt();
-        let mut zhat = rule.integrate(0.0, 1.0, |t| {
-            let q = z1 * t * t * t;
-            c * (1.0 + 1f64.hypot(q)).powf(2.0 / 3.0)
-        });
+        let mut zhat = rule.integrate(
+            |t| {
+                let q = z1 * t * t * t;
+                c * (1.0 + 1f64.hypot(q)).powf(2.0 / 3.0)
+            },
+            0.0,
+            1.0,
+        );
         if zeta <= 1.0 {
             return a * zhat;
         }
@@ -226,7 +230,7 @@ impl Cone {
         let mut lo = 1.0;
         while lo < far {
             let hi = (lo * PANEL_RATIO).min(far);
-            zhat += rule.integrate(lo, hi, lam_q);
+            zhat += rule.integrate(lam_q, lo, hi);
             lo = hi;
         }
         if zeta <= ZETA_FAR {
@@ -445,7 +449,7 @@ fn check_z(z: f64) -> Result<(), Error> {
     }
 }
 
-fn rule(order: usize) -> Result<GaussRule, Error> {
+fn rule(order: usize) -> Result<GaussLegendre, Error> {
     if !(1..=MAX_ORDER).contains(&order) {
         return Err(Error::InvalidParameter {
             name: "order",
@@ -453,7 +457,18 @@ fn rule(order: usize) -> Result<GaussRule, Error> {
             allowed: "1..=512",
         });
     }
-    Ok(GaussRule::new(order))
+    GaussLegendre::new(order).map_err(|e| match e {
+        elastocap_special::Error::NotConverged {
+            iterations,
+            residual,
+        } => Error::NotConverged {
+            iterations,
+            residual,
+        },
+        other => Error::NoSolution {
+            what: format!("Gauss-Legendre rule of order {order}: {other}"),
+        },
+    })
 }
 
 /// Λ(1/q) = (1/q + √(1 + 1/q²))^{2/3}, the stretch at z = q·a, for q ≥ 0.
