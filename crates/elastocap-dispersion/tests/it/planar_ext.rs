@@ -1,0 +1,204 @@
+//! Planar half-space beyond Eq. (DispersionDimensionless): compressible, Kelvin–Voigt, bulk dispersion.
+
+use elastocap_dispersion::Error;
+use elastocap_dispersion::planar::*;
+
+#[test]
+fn compressible_reduces_to_incompressible_at_rate_mu_over_m() {
+    for &(k, q) in &[(0.1, 1.5), (0.01, 2.5), (1.0, 0.5)] {
+        let inc = Params::active(k).solve(q).unwrap().omega2;
+        let dev = |m: f64| {
+            let c = Compressible {
+                tension: Tension::Active,
+                kappa_gamma: k,
+                m,
+                tol: 1e-15,
+            };
+            c.omega2(q).unwrap() - inc
+        };
+        // O(μ/M): ten times stiffer, ten times closer
+        let r = dev(1e4) / dev(1e5);
+        assert!((r - 10.0).abs() < 0.01, "κ={k} q={q}: ratio {r}");
+        assert!(dev(1e8).abs() < 1e-7 * inc.abs().max(1.0));
+    }
+}
+
+#[test]
+fn compressible_rayleigh_wave_poisson_quarter() {
+    // λ = μ (M = 3μ): ξ² = 2 − 2/√3 (Landau & Lifshitz §24, problem 1); p = 0 at q̃ = κ̃ = 1 (active)
+    let c = Compressible {
+        tension: Tension::Active,
+        kappa_gamma: 1.0,
+        m: 3.0,
+        tol: 1e-15,
+    };
+    assert!((c.omega2(1.0).unwrap() - (2.0 - 2.0 / 3f64.sqrt())).abs() < 1e-14);
+}
+
+#[test]
+fn compressible_static_threshold_and_cutoff() {
+    for m in [1.5, 4.0, 100.0] {
+        let (qs, ks) = compressible_critical_point(m).unwrap();
+        assert!((qs - 3.0 * (1.0 - 1.0 / m)).abs() < 1e-15);
+        let c = Compressible {
+            tension: Tension::Active,
+            kappa_gamma: ks,
+            m,
+            tol: 1e-15,
+        };
+        // double static root: ω̃²(q*) = 0, ω̃² > 0 on both sides
+        assert!(
+            c.omega2(qs).unwrap().abs() < 1e-13,
+            "{}",
+            c.omega2(qs).unwrap()
+        );
+        assert!(c.omega2(qs * 0.99).unwrap() > 0.0 && c.omega2(qs * 1.01).unwrap() > 0.0);
+        let below = Compressible {
+            kappa_gamma: 0.9 * ks,
+            ..c
+        };
+        assert!(below.omega2(qs).unwrap() < 0.0);
+        let qc = c.cutoff().unwrap().unwrap();
+        assert!(c.omega2(qc * (1.0 - 1e-9)).is_ok());
+        assert!(matches!(
+            c.omega2(qc * (1.0 + 1e-9)),
+            Err(Error::NoDecayingRoot { .. })
+        ));
+    }
+    assert!(matches!(
+        compressible_critical_point(1.0),
+        Err(Error::InvalidParameter { name: "m", .. })
+    ));
+}
+
+#[test]
+fn viscous_inviscid_limit_and_residual() {
+    let el = Params::active(0.1).omega(1.0).unwrap();
+    let dev = |nu: f64| {
+        let v = Viscous {
+            tension: Tension::Active,
+            kappa_gamma: 0.1,
+            nu,
+            tol: 1e-14,
+        };
+        let r = v.solve(1.0).unwrap();
+        assert!(r.residual < 1e-13 && r.a.re > 0.0, "{r:?}");
+        assert!(r.omega.im < 0.0, "viscosity damps: {r:?}");
+        (r.omega - el).norm()
+    };
+    // first order in ν̃
+    let r = dev(1e-3) / dev(1e-4);
+    assert!((r - 10.0).abs() < 0.05, "{r}");
+}
+
+#[test]
+fn viscous_overdamped_limit_rate() {
+    for &(k, q) in &[(0.1, 1.0), (0.01, 2.5), (0.1, 0.3)] {
+        let od = overdamped_omega(Tension::Active, k, q).unwrap();
+        let dev = |nu: f64| {
+            let v = Viscous {
+                tension: Tension::Active,
+                kappa_gamma: k,
+                nu,
+                tol: 1e-14,
+            };
+            let r = v.solve_overdamped(q).unwrap();
+            assert!(
+                r.omega.re.abs() < 1e-12 * r.omega.norm(),
+                "overdamped root is imaginary: {r:?}"
+            );
+            (r.omega * nu - od).norm()
+        };
+        // inertia enters as (ω̃/ν̃)·ω̃ ∝ 1/ν̃²
+        let r = dev(100.0) / dev(1000.0);
+        assert!((r - 100.0).abs() < 1.0, "κ={k} q={q}: {r}");
+    }
+    // unstable in the overdamped limit exactly where inertial theory is: p < −2
+    assert!(overdamped_omega(Tension::Active, 0.01, 2.5).unwrap().im > 0.0);
+}
+
+#[test]
+fn viscous_unstable_mode_stays_unstable_and_imaginary() {
+    let v = Viscous {
+        tension: Tension::Active,
+        kappa_gamma: 0.01,
+        nu: 0.3,
+        tol: 1e-14,
+    };
+    let r = v.solve(2.5).unwrap();
+    assert!(r.omega.im > 0.0 && r.omega.re.abs() < 1e-12, "{r:?}");
+    let sigma0 = Params::active(0.01).omega(2.5).unwrap().im;
+    assert!(r.omega.im < sigma0, "viscosity slows growth");
+}
+
+#[test]
+fn bulk_dispersion_threshold_and_asymptote() {
+    let (qs, ms) = bulk_critical_point();
+    assert!((qs - 4.0).abs() < 1e-15 && (ms - 1.0 / 16.0).abs() < 1e-17);
+    let b = BulkDispersion {
+        tension: Tension::Active,
+        mu_gamma: ms,
+        tol: 1e-15,
+    };
+    assert!(b.omega2(qs).unwrap().abs() < 1e-12);
+    assert!(b.omega2(qs * 0.98).unwrap() > 0.0 && b.omega2(qs * 1.02).unwrap() > 0.0);
+    let below = BulkDispersion {
+        mu_gamma: 0.05,
+        ..b
+    };
+    let (q1, q2) = below.unstable_band().unwrap().unwrap();
+    for q in [q1, q2] {
+        assert!(below.omega2(q).unwrap().abs() < 1e-11 * q * q);
+    }
+    assert!(below.omega2(0.5 * (q1 + q2)).unwrap() < 0.0);
+    // the two-term asymptote leaves O(q̃²); with the paper's coefficient 1 the remainder grows as q̃³
+    let b = BulkDispersion {
+        tension: Tension::Active,
+        mu_gamma: 0.1,
+        tol: 1e-15,
+    };
+    let rem = |q: f64| (b.omega2(q).unwrap() - b.asymptote(q)) / (q * q);
+    assert!(
+        (rem(1e3) / rem(1e4) - 1.0).abs() < 0.01,
+        "{} {}",
+        rem(1e3),
+        rem(1e4)
+    );
+    let xi = rayleigh_xi();
+    let paper =
+        |q: f64| (b.omega2(q).unwrap() - (xi * xi * 0.1 * q.powi(4) - q.powi(3))) / q.powi(3);
+    assert!((paper(1e4) - (1.0 - bulk_gamma_coefficient())).abs() < 1e-3);
+    // Rayleigh waves ∝ √μ₁ q² at large q (the q̃³ term shifts the ratio by c₁/(2ξ²μ̃q̃) ≈ 1e-4)
+    let w = |q: f64| b.omega(q).unwrap().re;
+    assert!((w(2e4) / w(1e4) - 4.0).abs() < 1e-3);
+    assert!((w(1e6) / (xi * 0.1f64.sqrt() * 1e12) - 1.0).abs() < 1e-5);
+}
+
+#[test]
+fn bulk_gamma_coefficient_matches_mpmath() {
+    let text = include_str!("../../data/planar-reference.json");
+    let v: serde_json::Value = serde_json::from_str(text).unwrap();
+    let c: f64 = v["bulk_gamma_coefficient"]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((bulk_gamma_coefficient() - c).abs() < 1e-15);
+}
+
+#[test]
+fn bulk_passive_leaky_window() {
+    // passive with μ̃γ < 1/4: leaky for q̃ between the roots of μ̃q̃² − q̃ + 1 = 0
+    let b = BulkDispersion {
+        tension: Tension::Passive,
+        mu_gamma: 0.2,
+        tol: 1e-14,
+    };
+    let qa = 2.0 / (1.0 + (1.0f64 - 0.8).sqrt());
+    let qb = 1.0 / (0.2 * qa);
+    assert!(b.omega2(qa * 0.999).is_ok() && b.omega2(qb * 1.001).is_ok());
+    match b.omega2(0.5 * (qa + qb)) {
+        Err(Error::NoDecayingRoot { cutoff, .. }) => assert!((cutoff - qa).abs() < 1e-14),
+        other => panic!("{other:?}"),
+    }
+}
