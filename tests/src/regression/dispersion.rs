@@ -15,7 +15,54 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
 // ---------------------------------------------------------------------------------------------
 
 fn planar_checks() -> Vec<(&'static str, CheckFn)> {
-    vec![]
+    use elastocap_dispersion::planar;
+    fn s(e: elastocap_dispersion::Error) -> String {
+        e.to_string()
+    }
+    vec![
+        ("planar.q_star", || Ok(planar::critical_point().0)),
+        ("planar.kappa_star", || Ok(planar::critical_point().1)),
+        ("planar.neg_group_velocity.kappa_max", || {
+            Ok(planar::neg_group_velocity_region().map_err(s)?.kappa_max)
+        }),
+        ("planar.neg_group_velocity.q_onset", || {
+            Ok(planar::neg_group_velocity_region().map_err(s)?.q_onset)
+        }),
+        ("planar.neg_group_velocity.q_at_kappa_max", || {
+            Ok(planar::neg_group_velocity_region()
+                .map_err(s)?
+                .q_at_kappa_max)
+        }),
+        ("planar.rayleigh_xi", || Ok(planar::rayleigh_xi())),
+        ("planar.omega.q1_k0.1", || {
+            Ok(planar::omega(1.0, 0.1).map_err(s)?.re)
+        }),
+        ("planar.sigma.q2.5_k0.01", || {
+            Ok(planar::omega(2.5, 0.01).map_err(s)?.im)
+        }),
+        ("planar.group_velocity.q2.2_k0.045", || {
+            Ok(planar::Params::active(0.045)
+                .group_velocity(2.2)
+                .map_err(s)?
+                .re)
+        }),
+        ("planar.cutoff.k1", || {
+            planar::Params::active(1.0)
+                .cutoff()
+                .map_err(s)?
+                .ok_or_else(|| "no cutoff".to_string())
+        }),
+        ("planar.bulk.gamma_coefficient", || {
+            Ok(planar::bulk_gamma_coefficient())
+        }),
+        (
+            "planar.bulk.mu_star",
+            || Ok(planar::bulk_critical_point().1),
+        ),
+        ("planar.compressible.q_star.m4", || {
+            Ok(planar::compressible_critical_point(4.0).map_err(s)?.0)
+        }),
+    ]
 }
 
 // ---------------------------------------------------------------------------------------------
