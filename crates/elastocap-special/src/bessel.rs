@@ -8,7 +8,6 @@
 //! | `|z|² ≤ l + 3/2` | power series `j_l(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)` | terms shrink at once; cancellation costs at most a factor `e^{1/2}` |
 //! | `l ≤ 1` otherwise | closed forms `sin z/z`, `(sin z/z − cos z)/z` | `|z| > 1.2`, so no cancellation beyond a factor ~3 |
 //! | `(l+1)² ≤ |z|/2` | forward recurrence from `j_0`, `j_1` | both solutions grow alike; error gain ≲ `e^{l²/|z|}` ≤ 1.7 |
-//! | real `x`, `l < |x|` | forward recurrence (real fast path) | oscillatory region: neutral stability |
 //! | otherwise | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows |
 //!
 //! Large `|Im z|`: `|j_l(z)| ~ e^{|Im z|}/(2|z|)`, so `sin z`, `cos z` are evaluated scaled by
@@ -28,6 +27,21 @@ const TINY: f64 = 1e-300;
 
 fn big_c(z: Complex64) -> f64 {
     z.re.abs().max(z.im.abs())
+}
+
+/// `a / b` by Smith's algorithm: no overflow of `|b|²` for huge `|b|`, and rounding errors
+/// that are independent from call to call (no systematically rounded `1/z` reused).
+#[inline]
+pub(crate) fn cdiv(a: Complex64, b: Complex64) -> Complex64 {
+    if b.re.abs() >= b.im.abs() {
+        let r = b.im / b.re;
+        let d = b.re + b.im * r;
+        Complex64::new((a.re + a.im * r) / d, (a.im - a.re * r) / d)
+    } else {
+        let r = b.re / b.im;
+        let d = b.re * r + b.im;
+        Complex64::new((a.re * r + a.im) / d, (a.im * r - a.re) / d)
+    }
 }
 
 fn nan_c() -> Complex64 {
@@ -90,10 +104,10 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
     }
     let r = ratio_cf_c(l, z);
     let (f0, f1, e) = backward_c(l, z, r);
-    let m = if j0s.norm_sqr() >= j1s.norm_sqr() {
-        j0s / f0
+    let m = if big_c(j0s) >= big_c(j1s) {
+        cdiv(j0s, f0)
     } else {
-        j1s / f1
+        cdiv(j1s, f1)
     };
     mul_exp2_c(m, ay, -e)
 }
@@ -128,10 +142,10 @@ pub fn spherical_jn_ratio(l: u32, z: Complex64) -> Complex64 {
         // Huge |z|: the fraction would need ~|z| terms; forward recurrence is stable here.
         let (j0s, j1s) = j01_scaled(z);
         if l == 0 {
-            return j1s / j0s;
+            return cdiv(j1s, j0s);
         }
         let (jl, jl1) = forward_c(l, z, j0s, j1s);
-        return jl1 / jl;
+        return cdiv(jl1, jl);
     }
     ratio_cf_c(l, z)
 }
@@ -139,7 +153,7 @@ pub fn spherical_jn_ratio(l: u32, z: Complex64) -> Complex64 {
 /// Real-argument fast path of [`spherical_jn`]: `j_l(x)` for real `x`.
 ///
 /// Same definition and accuracy as [`spherical_jn`] restricted to the real axis (Eq.
-/// (DispersionSphere) for real frequencies), with forward recurrence for `l < |x|`.
+/// (DispersionSphere) for real frequencies), in real arithmetic (about 3× faster).
 /// `j_l(−x) = (−1)^l j_l(x)`. NaN in gives NaN out; `j_l(±∞) = 0`.
 ///
 /// ```
@@ -174,11 +188,13 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
         1 => return j1,
         _ => {}
     }
-    if lf < x {
+    // Forward recurrence only deep in the oscillatory region: its error is absolute relative
+    // to the envelope, so near zeros of j_l the backward route (error in the overall scale
+    // only) is more accurate; measured 2e-12 vs 2e-15 at l = 517, x = 569.6.
+    if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
         let (mut a, mut b) = (j0, j1);
-        let inv = 1.0 / x;
         for k in 1..l {
-            let nb = f64::from(2 * k + 1) * inv * b - a;
+            let nb = f64::from(2 * k + 1) * b / x - a;
             a = b;
             b = nb;
         }
@@ -264,9 +280,8 @@ fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
     }
     if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
         let (mut a, mut b) = (i0s, i1s);
-        let inv = 1.0 / x;
         for k in 1..l {
-            let nb = a - f64::from(2 * k + 1) * inv * b;
+            let nb = a - f64::from(2 * k + 1) * b / x;
             a = b;
             b = nb;
         }
@@ -286,17 +301,18 @@ fn j01_scaled(z: Complex64) -> (Complex64, Complex64) {
     let (sx, cx) = z.re.sin_cos();
     let sin_s = Complex64::new(sx * c, cx * s);
     let cos_s = Complex64::new(cx * c, -sx * s);
-    let j0 = sin_s / z;
-    let j1 = (j0 - cos_s) / z;
+    let j0 = cdiv(sin_s, z);
+    let j1 = cdiv(j0 - cos_s, z);
     (j0, j1)
 }
 
 /// Forward recurrence `j_{k+1} = (2k+1)/z j_k − j_{k−1}`; returns `(j_l, j_{l+1})` (scaled).
 fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, Complex64) {
-    let inv = 1.0 / z;
+    // Dividing by z at every step (rather than multiplying by a once-rounded 1/z) keeps the
+    // rounding errors independent; a shared 1/z acts like a perturbed z, amplified ~l times.
     let (mut a, mut b) = (j0, j1);
     for k in 1..=l {
-        let nb = inv * f64::from(2 * k + 1) * b - a;
+        let nb = cdiv(b * f64::from(2 * k + 1), z) - a;
         a = b;
         b = nb;
     }
@@ -368,52 +384,60 @@ fn series_parts_r(l: u32, x: f64, sign: f64) -> (f64, i64) {
 
 /// Continued fraction for `j_{l+1}(z)/j_l(z)` (modified Lentz).
 ///
-/// `r = z / h`, `h = b_1 + a/(b_2 + a/(b_3 + …))`, `a = −z²`, `b_i = 2l + 1 + 2i`; `h` starts
-/// from `b_1 ≥ 3`, so Lentz never needs its "tiny" guard at the start.
+/// `r = 1/h`, `h = b_1 − 1/(b_2 − 1/(b_3 − …))`, `b_i = (2l + 2i + 1)/z`, each `b_i` from its
+/// own division (independent roundings); `h` starts from `b_1 ≠ 0`.
 fn ratio_cf_c(l: u32, z: Complex64) -> Complex64 {
-    let a = -(z * z);
-    // 1e-150: its square must not underflow inside complex division.
+    let one = Complex64::new(1.0, 0.0);
+    // 1e-150: its square must not underflow inside a division.
     let tiny = Complex64::new(1e-150, 0.0);
     let max_iter = 100_000 + 4 * (z.norm() as usize).min(100_000_000);
-    let b1 = 2.0 * f64::from(l) + 3.0;
-    let mut f = Complex64::new(b1, 0.0);
+    let b = |i: usize| {
+        cdiv(
+            Complex64::new(2.0 * f64::from(l) + 1.0 + 2.0 * i as f64, 0.0),
+            z,
+        )
+    };
+    let mut f = b(1);
+    if big_c(f) < 1e-150 {
+        f = tiny;
+    }
     let mut c = f;
     let mut d = Complex64::new(0.0, 0.0);
     for i in 2..=max_iter {
-        let bi = Complex64::new(2.0 * f64::from(l) + 1.0 + 2.0 * i as f64, 0.0);
-        d = bi + a * d;
+        let bi = b(i);
+        d = bi - d;
         if big_c(d) < 1e-150 {
             d = tiny;
         }
-        c = bi + a / c;
+        c = bi - cdiv(one, c);
         if big_c(c) < 1e-150 {
             c = tiny;
         }
-        d = 1.0 / d;
+        d = cdiv(one, d);
         let delta = c * d;
         f *= delta;
         if big_c(delta - 1.0) <= EPS {
             break;
         }
     }
-    z / f
+    cdiv(one, f)
 }
 
-/// Continued fraction for `j_{l+1}/j_l` (`sign = −1`) or `i_{l+1}/i_l` (`sign = +1`), real.
+/// Continued fraction for `j_{l+1}/j_l` (`sign = −1`) or `i_{l+1}/i_l` (`sign = +1`), real:
+/// `r = 1/h`, `h = b_1 + sign/(b_2 + sign/(b_3 + …))`, `b_i = (2l + 2i + 1)/x`.
 fn ratio_cf_r(l: u32, x: f64, sign: f64) -> f64 {
-    let a = sign * x * x;
-    let max_iter = 100_000 + 4 * (x as usize).min(100_000_000);
-    let b1 = 2.0 * f64::from(l) + 3.0;
-    let mut f = b1;
+    let max_iter = 100_000 + 4 * (x.abs() as usize).min(100_000_000);
+    let b = |i: usize| (2.0 * f64::from(l) + 1.0 + 2.0 * i as f64) / x;
+    let mut f = b(1);
     let mut c = f;
     let mut d = 0.0;
     for i in 2..=max_iter {
-        let bi = 2.0 * f64::from(l) + 1.0 + 2.0 * i as f64;
-        d = bi + a * d;
+        let bi = b(i);
+        d = bi + sign * d;
         if d.abs() < TINY {
             d = TINY;
         }
-        c = bi + a / c;
+        c = bi + sign / c;
         if c.abs() < TINY {
             c = TINY;
         }
@@ -424,16 +448,15 @@ fn ratio_cf_r(l: u32, x: f64, sign: f64) -> f64 {
             break;
         }
     }
-    x / f
+    1.0 / f
 }
 
 /// Backward recurrence from `(f_{l+1}, f_l) ∝ (r, 1)` down to `(f_0, f_1)`, with the
 /// common power-of-two exponent `e` such that the true multiples are `f · 2^e`.
 /// Normalised so that `f_l · 2^e = 1` overall.
 fn backward_c(l: u32, z: Complex64, r: Complex64) -> (Complex64, Complex64, i64) {
-    let inv = 1.0 / z;
     let (mut hi, mut cur) = if big_c(r) > 1.0 {
-        (Complex64::new(1.0, 0.0), 1.0 / r)
+        (Complex64::new(1.0, 0.0), cdiv(Complex64::new(1.0, 0.0), r))
     } else {
         (r, Complex64::new(1.0, 0.0))
     };
@@ -441,7 +464,7 @@ fn backward_c(l: u32, z: Complex64, r: Complex64) -> (Complex64, Complex64, i64)
     let scale_l = cur;
     for k in (1..=l).rev() {
         // f_{k−1} = (2k+1)/z f_k − f_{k+1}
-        let lo = inv * f64::from(2 * k + 1) * cur - hi;
+        let lo = cdiv(cur * f64::from(2 * k + 1), z) - hi;
         hi = cur;
         cur = lo;
         let b = big_c(cur);
@@ -452,13 +475,12 @@ fn backward_c(l: u32, z: Complex64, r: Complex64) -> (Complex64, Complex64, i64)
         }
     }
     // cur = f_0 · 2^{-e}, hi = f_1 · 2^{-e} relative to f_l = scale_l.
-    (cur / scale_l, hi / scale_l, e)
+    (cdiv(cur, scale_l), cdiv(hi, scale_l), e)
 }
 
 /// Real backward recurrence; `sign = −1` for `j`, `+1` for `i`
 /// (`i_{k−1} = i_{k+1} + (2k+1)/x i_k`).
 fn backward_r(l: u32, x: f64, r: f64, sign: f64) -> (f64, f64, i64) {
-    let inv = 1.0 / x;
     let (mut hi, mut cur) = if r.abs() > 1.0 {
         (1.0, 1.0 / r)
     } else {
@@ -468,7 +490,7 @@ fn backward_r(l: u32, x: f64, r: f64, sign: f64) -> (f64, f64, i64) {
     let mut e: i64 = 0;
     let thresh = f64::from_bits(((1023 + RESCALE_BITS) as u64) << 52);
     for k in (1..=l).rev() {
-        let lo = f64::from(2 * k + 1) * inv * cur + sign * hi;
+        let lo = f64::from(2 * k + 1) * cur / x + sign * hi;
         hi = cur;
         cur = lo;
         if cur.abs() > thresh {

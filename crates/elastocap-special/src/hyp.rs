@@ -20,6 +20,7 @@
 //!   `₀F₁(; b; x<0)` is the minimal solution (Bessel `J`) as `b` grows. Cost ∝ `|x| − b`.
 
 use crate::Error;
+use crate::scale::{exponent, ldexp};
 
 const EPS: f64 = f64::EPSILON;
 
@@ -71,9 +72,13 @@ pub fn try_hyp0f1(b: f64, x: f64) -> Result<f64, Error> {
     }
     let y = -x;
     let nu = b - 1.0;
-    let t = 2.0 * y.sqrt();
+    let sq = y.sqrt();
+    let t = 2.0 * sq;
     if nu.abs() <= 30.0 && t >= 40.0 + nu * nu {
-        return Ok(hankel(b, t));
+        // t = 2√y carried as t + t_lo: the phase of J_ν(t) needs t to better than ulp(t),
+        // else the rounding of √y costs t·ε/2 relative (measured 1e-12 at y = 1e5).
+        let t_lo = 2.0 * (-sq).mul_add(sq, y) / (2.0 * sq);
+        return Ok(hankel(b, t, t_lo));
     }
     // Backward contiguous recurrence from the series region.
     let n = (y - b).ceil().max(0.0) + 1.0;
@@ -87,14 +92,24 @@ pub fn try_hyp0f1(b: f64, x: f64) -> Result<f64, Error> {
     let btop = b + n as f64;
     let mut hi = series(btop + 1.0, x);
     let mut cur = series(btop, x);
+    // Between c ≈ |x| and c ≈ 2√|x| both solutions shrink by up to e^{−|x|/…}: keep a
+    // separate binary exponent so that nothing underflows on the way down.
+    let mut e: i64 = 0;
     for k in (0..n).rev() {
         // F(c) with c = b + k from F(c+1), F(c+2): F(c) = F(c+1) + x/((c+1)c) F(c+2).
         let c = b + k as f64;
         let lo = cur + x / ((c + 1.0) * c) * hi;
         hi = cur;
         cur = lo;
+        let m = cur.abs().max(hi.abs());
+        if m != 0.0 && !(1e-150..=1e150).contains(&m) {
+            let ee = exponent(m);
+            cur = ldexp(cur, -ee);
+            hi = ldexp(hi, -ee);
+            e += ee;
+        }
     }
-    Ok(cur)
+    Ok(ldexp(cur, e))
 }
 
 fn series(b: f64, x: f64) -> f64 {
@@ -117,7 +132,7 @@ fn series(b: f64, x: f64) -> f64 {
 }
 
 /// `Γ(b) (t/2)^{−ν} J_ν(t)`, `ν = b − 1`, by Hankel's expansion for large `t`.
-fn hankel(b: f64, t: f64) -> f64 {
+fn hankel(b: f64, t: f64, t_lo: f64) -> f64 {
     let nu = b - 1.0;
     let mu = 4.0 * nu * nu;
     // P ~ Σ (−1)^k a_{2k}/t^{2k}, Q ~ Σ (−1)^k a_{2k+1}/t^{2k+1}, a_k = Π(μ − (2j−1)²)/(k! 8^k)
@@ -144,7 +159,10 @@ fn hankel(b: f64, t: f64) -> f64 {
         }
     }
     let phi = (0.5 * nu + 0.25) * std::f64::consts::PI;
-    let (st, ct) = t.sin_cos();
+    let (st0, ct0) = t.sin_cos();
+    // sin/cos(t + t_lo) to first order in t_lo (|t_lo| ≤ ulp(t)).
+    let st = st0 + ct0 * t_lo;
+    let ct = ct0 - st0 * t_lo;
     let (sp, cp) = phi.sin_cos();
     let cos_chi = ct * cp + st * sp;
     let sin_chi = st * cp - ct * sp;

@@ -51,15 +51,14 @@ impl GaussLegendre {
             let x0 = (1.0 - (nf - 1.0) / (8.0 * nf * nf * nf)) * theta.cos();
             theta = x0.clamp(-1.0, 1.0).acos();
             let mut converged = false;
-            let mut dp = 0.0;
             let mut last_step = f64::INFINITY;
             for _ in 0..100 {
-                let (p, d) = legendre_and_derivative(n, theta.cos());
-                // dP/dθ = −sin θ P'(x)
-                let dth = -theta.sin() * d;
+                let (p, pm1) = legendre_pair(n, theta.cos());
+                // dP_n/dθ = −sin θ P_n'(x) = n (x P_n − P_{n−1}) / sin θ
+                let dth = nf * (theta.cos() * p - pm1) / theta.sin();
                 let step = p / dth;
                 theta -= step;
-                dp = d;
+
                 if step.abs() <= 4.0 * f64::EPSILON * theta.abs().max(1e-300)
                     || step.abs() >= last_step
                 {
@@ -74,11 +73,23 @@ impl GaussLegendre {
                     residual: last_step,
                 });
             }
-            let (_, d) = legendre_and_derivative(n, theta.cos());
-            dp = if d.is_finite() { d } else { dp };
-            let s = theta.sin();
-            let x = theta.cos();
-            let w = 2.0 / (s * s * dp * dp);
+            // Polish in double-double: the f64 recurrence loses ~1e-12 in P_{n−1} near ±1 (it is
+            // small next to the O(1) P_k of low k), and the weight formula is sensitive to the
+            // node's rounding (∝ n δθ). One Newton step on P_n in double-double fixes both.
+
+            let x0 = theta.cos();
+            let (pn, pnm1) = legendre_dd(n, Dd::from(x0));
+            let omx2 = Dd::from(1.0).sub(Dd::from(x0).mul(Dd::from(x0)));
+            // P_n' = n (P_{n−1} − x P_n) / (1 − x²)
+            let dpn = nf * (pnm1.sub(pn.mul_f64(x0)).hi) / omx2.hi;
+            let delta = -(pn.hi + pn.lo) / dpn;
+            let xd = Dd::two_sum(x0, delta);
+            let (_, pm1) = legendre_dd(n, xd);
+            let omx2 = Dd::from(1.0).sub(xd.mul(xd));
+            let pm1 = pm1.hi + pm1.lo;
+            let x = xd.hi;
+            // w = 2 (1 − x²) / (n P_{n−1}(x))², valid at a root of P_n.
+            let w = 2.0 * (omx2.hi + omx2.lo) / (nf * nf * pm1 * pm1);
             nodes[n - 1 - i] = x;
             weights[n - 1 - i] = w;
             nodes[i] = -x;
@@ -122,8 +133,11 @@ impl GaussLegendre {
     }
 }
 
-/// `(P_n(x), P_n'(x))` by the three-term recurrence.
-fn legendre_and_derivative(n: usize, x: f64) -> (f64, f64) {
+/// `(P_n(x), P_{n−1}(x))` by the three-term recurrence.
+fn legendre_pair(n: usize, x: f64) -> (f64, f64) {
+    if n == 0 {
+        return (1.0, 0.0);
+    }
     let mut p0 = 1.0;
     let mut p1 = x;
     for k in 2..=n {
@@ -132,11 +146,69 @@ fn legendre_and_derivative(n: usize, x: f64) -> (f64, f64) {
         p0 = p1;
         p1 = p2;
     }
-    if n == 0 {
-        return (1.0, 0.0);
+    (p1, p0)
+}
+
+/// `(P_n(x), P_{n−1}(x))` by the three-term recurrence in double-double arithmetic.
+fn legendre_dd(n: usize, x: Dd) -> (Dd, Dd) {
+    let mut p0 = Dd::from(1.0);
+    let mut p1 = x;
+    for k in 2..=n {
+        let kf = k as f64;
+        let a = x.mul_f64(2.0 * kf - 1.0);
+        let p2 = a.mul(p1).sub(p0.mul_f64(kf - 1.0)).div_f64(kf);
+        p0 = p1;
+        p1 = p2;
     }
-    // P_n' = n (x P_n − P_{n−1}) / (x² − 1)
-    let nf = n as f64;
-    let d = nf * (x * p1 - p0) / (x * x - 1.0);
-    (p1, d)
+    (p1, p0)
+}
+
+/// Minimal double-double number `hi + lo` (|lo| ≤ ulp(hi)/2).
+#[derive(Clone, Copy)]
+struct Dd {
+    hi: f64,
+    lo: f64,
+}
+
+impl Dd {
+    fn from(x: f64) -> Self {
+        Self { hi: x, lo: 0.0 }
+    }
+    fn two_sum(a: f64, b: f64) -> Self {
+        let s = a + b;
+        let bb = s - a;
+        let e = (a - (s - bb)) + (b - bb);
+        Self { hi: s, lo: e }
+    }
+    fn fast(hi: f64, lo: f64) -> Self {
+        let s = hi + lo;
+        Self {
+            hi: s,
+            lo: lo - (s - hi),
+        }
+    }
+    fn prod(a: f64, b: f64) -> Self {
+        let p = a * b;
+        Self {
+            hi: p,
+            lo: a.mul_add(b, -p),
+        }
+    }
+    fn mul(self, o: Self) -> Self {
+        let p = Self::prod(self.hi, o.hi);
+        Self::fast(p.hi, p.lo + (self.hi * o.lo + self.lo * o.hi))
+    }
+    fn mul_f64(self, b: f64) -> Self {
+        let p = Self::prod(self.hi, b);
+        Self::fast(p.hi, p.lo + self.lo * b)
+    }
+    fn sub(self, o: Self) -> Self {
+        let s = Self::two_sum(self.hi, -o.hi);
+        Self::fast(s.hi, s.lo + (self.lo - o.lo))
+    }
+    fn div_f64(self, b: f64) -> Self {
+        let q = self.hi / b;
+        let r = self.sub(Self::prod(q, b));
+        Self::fast(q, (r.hi + r.lo) / b)
+    }
 }

@@ -1,1 +1,12 @@
 //! Integration tests of elastocap-special (one binary; modules are added beside this file).
+//!
+//! Reference values: `data/reference.json`, written by the committed script
+//! `data/gen-reference.py` (mpmath, 40 digits, exact binary64 inputs).
+
+mod bessel;
+mod ellipsoid;
+mod harmonics;
+mod hyp;
+mod identities;
+mod quadrature;
+mod reference;

@@ -1,0 +1,192 @@
+//! `spherical_jn`, `spherical_jn_real`, `spherical_jn_ratio`, `spherical_in` against mpmath.
+
+use crate::reference::{LOG10_MIN_NORMAL, LOG10_MIN_SUBNORMAL, f, num, table};
+use elastocap_special::{
+    Complex64, spherical_in, spherical_in_scaled, spherical_jn, spherical_jn_ratio,
+    spherical_jn_real,
+};
+
+/// The accuracy target for `spherical_jn` over `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`,
+/// `|Im z| ≤ 700`, away from zeros.
+const TOL_JN: f64 = 1e-13;
+/// "Away from zeros": the relative condition number `|z j_l'/j_l|` of the reference point.
+/// Away from zeros it is at most ~max(l, |z|) ≤ 1000 over the tested range; near a zero it
+/// blows up and even an exact algorithm on a rounded input loses relative accuracy, so the
+/// allowance grows in proportion beyond it.
+const COND_AWAY_FROM_ZERO: f64 = 2e3;
+/// One subnormal ulp, the resolution of results in the gradual-underflow range.
+const SUBNORMAL_ULP: f64 = f64::from_bits(1);
+
+fn allowed(cond: f64) -> f64 {
+    TOL_JN * (cond / COND_AWAY_FROM_ZERO).max(1.0)
+}
+
+fn check_complex(got: Complex64, re: f64, im: f64, log10: f64, tol: f64, what: &str) {
+    let want = Complex64::new(re, im);
+    assert!(
+        got.re.is_finite() && got.im.is_finite(),
+        "{what}: non-finite {got} (want {want})"
+    );
+    if log10 < LOG10_MIN_SUBNORMAL {
+        assert!(
+            got.norm() <= 2.0 * SUBNORMAL_ULP,
+            "{what}: should underflow, got {got}"
+        );
+        return;
+    }
+    let err = (got - want).norm();
+    let abs_floor = if log10 < LOG10_MIN_NORMAL {
+        4.0 * SUBNORMAL_ULP
+    } else {
+        0.0
+    };
+    assert!(
+        err <= tol * want.norm() + abs_floor,
+        "{what}: got {got}, want {want}, rel err {:e} > {tol:e}",
+        err / want.norm()
+    );
+}
+
+#[test]
+fn spherical_jn_matches_mpmath() {
+    let mut worst: f64 = 0.0;
+    let mut n = 0;
+    for e in table("jn") {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let z = Complex64::new(f(&e["re"]), f(&e["im"]));
+        let (re, im) = (num(&e["j_re"]), num(&e["j_im"]));
+        let log10 = re.log10.max(im.log10);
+        let cond = f(&e["cond"]);
+        let got = spherical_jn(l, z);
+        let tol = allowed(cond);
+        check_complex(got, re.value, im.value, log10, tol, &format!("j_{l}({z})"));
+        if log10 > LOG10_MIN_NORMAL && cond <= COND_AWAY_FROM_ZERO {
+            let want = Complex64::new(re.value, im.value);
+            worst = worst.max((got - want).norm() / want.norm());
+            n += 1;
+        }
+    }
+    assert!(n > 800, "too few well-conditioned points: {n}");
+    eprintln!("spherical_jn: worst rel err {worst:e} over {n} points away from zeros");
+}
+
+#[test]
+fn spherical_jn_real_matches_mpmath_on_real_axis() {
+    for e in table("jn") {
+        if f(&e["im"]) != 0.0 {
+            continue;
+        }
+        let l = e["l"].as_u64().unwrap() as u32;
+        let x = f(&e["re"]);
+        let re = num(&e["j_re"]);
+        let got = spherical_jn_real(l, x);
+        let tol = allowed(f(&e["cond"]));
+        check_complex(
+            Complex64::new(got, 0.0),
+            re.value,
+            0.0,
+            re.log10,
+            tol,
+            &format!("j_{l}({x}) real path"),
+        );
+    }
+}
+
+#[test]
+fn spherical_jn_ratio_matches_mpmath() {
+    for e in table("jn") {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let z = Complex64::new(f(&e["re"]), f(&e["im"]));
+        let (re, im) = (num(&e["ratio_re"]), num(&e["ratio_im"]));
+        // The ratio's conditioning is that of j_l and j_{l+1} together; the ratio never under- or
+        // overflows, so only the zero-proximity allowance applies.
+        let got = spherical_jn_ratio(l, z);
+        check_complex(
+            got,
+            re.value,
+            im.value,
+            re.log10.max(im.log10),
+            allowed(f(&e["cond"])),
+            &format!("j_{}/j_{l}({z})", l + 1),
+        );
+    }
+}
+
+/// `i_l` has no zeros and its series has positive terms: the only loss is the
+/// condition number `~max(l, x)` of the exact-input evaluation.
+const TOL_IN: f64 = 1e-13;
+
+#[test]
+fn spherical_in_matches_mpmath() {
+    for e in table("in") {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let x = f(&e["x"]);
+        for (got, r, name) in [
+            (spherical_in(l, x), num(&e["i"]), "i"),
+            (spherical_in_scaled(l, x), num(&e["i_scaled"]), "i_scaled"),
+        ] {
+            if r.log10 > 308.25 {
+                assert_eq!(got, f64::INFINITY, "{name}_{l}({x}) overflows");
+                continue;
+            }
+            check_complex(
+                Complex64::new(got, 0.0),
+                r.value,
+                0.0,
+                r.log10,
+                TOL_IN,
+                &format!("{name}_{l}({x})"),
+            );
+            // parity
+            let odd = if l % 2 == 1 { -1.0 } else { 1.0 };
+            let neg = if name == "i" {
+                spherical_in(l, -x)
+            } else {
+                spherical_in_scaled(l, -x)
+            };
+            assert_eq!(neg, odd * got);
+        }
+    }
+}
+
+#[test]
+fn nan_in_nan_out_and_special_points() {
+    let nan = Complex64::new(f64::NAN, 0.0);
+    assert!(spherical_jn(3, nan).re.is_nan());
+    assert!(spherical_jn_ratio(3, nan).re.is_nan());
+    assert!(spherical_jn_real(3, f64::NAN).is_nan());
+    assert!(spherical_in(3, f64::NAN).is_nan());
+    assert!(spherical_in_scaled(3, f64::NAN).is_nan());
+    assert_eq!(
+        spherical_jn(0, Complex64::new(0.0, 0.0)),
+        Complex64::new(1.0, 0.0)
+    );
+    assert_eq!(
+        spherical_jn(7, Complex64::new(0.0, 0.0)),
+        Complex64::new(0.0, 0.0)
+    );
+    assert_eq!(spherical_jn_real(0, 0.0), 1.0);
+    assert_eq!(spherical_jn_real(4, f64::INFINITY), 0.0);
+    assert_eq!(spherical_in(0, 0.0), 1.0);
+    assert_eq!(spherical_in(2, 0.0), 0.0);
+    // Overflow exactly where the true value leaves f64: j_0(iy) = sinh y / y ≈ 1.4e310 at y = 720.
+    let big = spherical_jn(0, Complex64::new(0.0, 720.0));
+    assert!(big.re.is_infinite() && big.im == 0.0, "{big}");
+    // ... and finite just inside: j_0(700i) = sinh(700)/700 ≈ 7.3e301.
+    let v = spherical_jn(0, Complex64::new(0.0, 700.0));
+    let want = (700.0_f64.sinh()) / 700.0;
+    assert!((v.re - want).abs() <= 1e-14 * want && v.im == 0.0, "{v}");
+    // Huge l with tiny argument underflows to exactly zero rather than NaN.
+    assert_eq!(
+        spherical_jn(100_000, Complex64::new(1e-3, 1e-3)),
+        Complex64::new(0.0, 0.0)
+    );
+    // Huge |z| (beyond the fraction's range): still finite and close to the asymptote.
+    let x = 1e12;
+    let v = spherical_jn_real(3, x);
+    let (sx, cx) = x.sin_cos();
+    let closed = (15.0 / (x * x * x) - 6.0 / x) * sx / x - (15.0 / (x * x) - 1.0) * cx / x;
+    assert!((v - closed).abs() < 1e-13 / x, "{v} {closed}");
+    let vc = spherical_jn(3, Complex64::new(x, 0.0));
+    assert!((vc.re - v).abs() < 1e-13 / x);
+}
