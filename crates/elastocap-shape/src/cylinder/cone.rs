@@ -8,9 +8,10 @@ use elastocap_special::GaussLegendre;
 /// Largest quadrature order accepted by the cone integrator.
 pub const MAX_ORDER: usize = 512;
 
-/// Quadrature order (nodes per panel) that gives Z(z) to ≲ 1e-15 relative for every z
-/// (measured by the convergence test and the bench).
-pub const DEFAULT_ORDER: usize = 20;
+/// Quadrature order (nodes per panel) giving Z(z) to ≈ 1e-15 relative for every z: measured max
+/// error 7e-16 over z/a ∈ [1e-9, 1e12] against the closed form (higher orders only add round-off;
+/// see `cargo xtask bench shape`).
+pub const DEFAULT_ORDER: usize = 16;
 
 /// Beyond z = ZETA_FAR·a the stretch is λ = 1 + (2/3)(a/z) + (2/9)(a/z)² + O((a/z)³) and the rest of
 /// Z(z) is integrated analytically; the dropped term is ≤ (4/81)·ZETA_FAR⁻²·a/2, i.e. below 1e-17 a.
@@ -187,7 +188,7 @@ impl Cone {
     /// The tip singularity λ ∝ z^{−2/3} is removed by z' = z₁t³ on [0, z₁], z₁ = min(z, a) (the
     /// integrand becomes analytic in t); [a, min(z, 10⁸a)] is cut into geometric panels of ratio 4;
     /// beyond 10⁸a the expansion λ = 1 + (2/3)(a/z) + (2/9)(a/z)² is integrated exactly. `order` is
-    /// the number of nodes per panel (the accuracy knob, 1..=512; [`DEFAULT_ORDER`] gives ≲ 1e-15).
+    /// the number of nodes per panel (the accuracy knob, 1..=512; [`DEFAULT_ORDER`] gives ≈ 1e-15).
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for bad cone parameters, z not finite and ≥ 0, or a bad order.
