@@ -70,5 +70,48 @@ fn planar_checks() -> Vec<(&'static str, CheckFn)> {
 // ---------------------------------------------------------------------------------------------
 
 fn sphere_checks() -> Vec<(&'static str, CheckFn)> {
-    vec![]
+    use elastocap_dispersion::sphere;
+    fn s(e: elastocap_dispersion::Error) -> String {
+        e.to_string()
+    }
+    vec![
+        ("sphere.threshold.l2", || {
+            sphere::threshold_gamma(2, 0.0).map_err(s)
+        }),
+        ("sphere.threshold.l1000", || {
+            sphere::threshold_gamma(1000, 0.0).map_err(s)
+        }),
+        ("sphere.boundary.l2_l3", || {
+            sphere::mode_boundary(2).map_err(s)
+        }),
+        ("sphere.boundary.l3_l4", || {
+            sphere::mode_boundary(3).map_err(s)
+        }),
+        ("sphere.first_mode.kappa_0.03", || {
+            sphere::first_unstable_mode(0.03)
+                .map(|(l, _)| f64::from(l))
+                .map_err(s)
+        }),
+        ("sphere.lamb.l2", || {
+            sphere::omega(2, 0.0, 0.0).map(|w| w.re).map_err(s)
+        }),
+        ("sphere.omega2.l2_s2_passive", || {
+            let m = sphere::mode(
+                2,
+                2,
+                &sphere::Droplet::new(0.0, 0.0),
+                &sphere::SolveOptions::default(),
+            )
+            .map_err(s)?;
+            Ok(m.omega2)
+        }),
+        ("sphere.omega2.l2_active", || {
+            sphere::omega(2, -1.2, 0.0).map(|w| -w.im * w.im).map_err(s)
+        }),
+        ("sphere.omega2.l1000_active", || {
+            sphere::omega(1000, -0.003, 0.0)
+                .map(|w| -w.im * w.im)
+                .map_err(s)
+        }),
+    ]
 }
