@@ -26,6 +26,12 @@ def s(x):
     return mp.nstr(mp.mpf(x), 20, min_fixed=1, max_fixed=0)
 
 
+def x_(v):
+    """An exact binary64 input, as Python's shortest round-trip repr (parsed exactly by Rust's
+    str::parse; JSON number parsers are not all correctly rounded)."""
+    return repr(float(v))
+
+
 def sph_jn(l, z):
     z = mp.mpc(z)
     if z == 0:
@@ -52,6 +58,11 @@ def jn_entries():
                 z = complex(r * math.cos(a), r * math.sin(a))
                 if abs(z.imag) <= 700.0:
                     pts.append((l, z))
+    # the |Im z| = 700 edge of the claimed range (e^700 ≈ 1e304 still fits in f64)
+    for l in ls:
+        for z in [700j, 1 + 700j, 100 + 699j, 699 + 699j, -300 + 600j, 0.5 - 699.5j, 714 - 700j]:
+            if abs(z) <= 1000.0:
+                pts.append((l, z))
     rng = random.Random(20261214)
     for _ in range(250):
         l = rng.choice([rng.randint(0, 10), rng.randint(0, 1000)])
@@ -73,8 +84,8 @@ def jn_entries():
         out.append(
             {
                 "l": l,
-                "re": z.real,
-                "im": z.imag,
+                "re": x_(z.real),
+                "im": x_(z.imag),
                 "j_re": s(v.real),
                 "j_im": s(v.imag),
                 "ratio_re": s((v1 / v).real),
@@ -91,7 +102,7 @@ def in_entries():
         for x in [1e-8, 0.01, 0.5, 1.0, 2.5, 10.0, 40.0, 100.0, 700.0, 1000.0]:
             xx = mp.mpf(x)
             v = xx**l / mp.fac2(2 * l + 1) * mp.hyp0f1(l + mp.mpf(3) / 2, xx**2 / 4)
-            out.append({"l": l, "x": x, "i": s(v), "i_scaled": s(v * mp.exp(-xx))})
+            out.append({"l": l, "x": x_(x), "i": s(v), "i_scaled": s(v * mp.exp(-xx))})
     return out
 
 
@@ -108,7 +119,7 @@ def hyp_entries():
                 v = mp.hyp0f1(mp.mpf(b), mp.mpf(x))
                 d = mp.hyp0f1(mp.mpf(b) + 1, mp.mpf(x)) / b  # dF/dx
                 cond = abs(x * d / v) if v != 0 else mp.inf
-                out.append({"b": b, "x": x, "f": s(v), "cond": float(min(cond, 1e300))})
+                out.append({"b": x_(b), "x": x_(x), "f": s(v), "cond": float(min(cond, 1e300))})
     return out
 
 
@@ -127,7 +138,7 @@ def ellipsoid_entries():
     out = []
     for x in ss:
         xx = mp.mpf(x)
-        row = {"s": x, "asin": s(f_asin(xx))}
+        row = {"s": x_(x), "asin": s(f_asin(xx))}
         if x < 1.0:
             row["atanh"] = s(f_atanh(xx))
         # closed forms at the same input, as an independent cross-check of the 2F1 forms
@@ -156,7 +167,7 @@ def taylor_entries(order=8):
                     a + k, b + k, cc + k, x0)
                 assert abs(c[k] - ex) <= mp.mpf(10) ** -25 * abs(ex), (name, s0, k)
                 c[k] = ex
-            out.append({"fn": name, "s0": s0, "coeffs": [s(v) for v in c]})
+            out.append({"fn": name, "s0": x_(s0), "coeffs": [s(v) for v in c]})
     return out
 
 
@@ -176,7 +187,7 @@ def ylm_entries():
             v = mp.sqrt(2) * cs * y.real
         else:
             v = mp.sqrt(2) * cs * y.imag
-        out.append({"l": l, "m": m, "theta": th, "phi": ph, "y": s(v)})
+        out.append({"l": l, "m": m, "theta": x_(th), "phi": x_(ph), "y": s(v)})
     # check the phase convention once: Y_1^1 = -sqrt(3/8pi) sin(theta) e^{i phi} in mpmath
     y11 = mp.spherharm(1, 1, 0.7, 0.4)
     assert abs(y11 + mp.sqrt(3 / (8 * mp.pi)) * mp.sin(0.7) * mp.expj(0.4)) < 1e-30

@@ -44,9 +44,14 @@ pub fn num(v: &Value) -> RefNum {
     RefNum { value, log10 }
 }
 
-/// A plain JSON number.
+/// An input value: written as a round-trip decimal string (parsed exactly here; serde_json's
+/// default float parser may be off by an ulp, which near-ill-conditioned points would notice),
+/// or a plain JSON number for derived quantities such as condition numbers.
 pub fn f(v: &Value) -> f64 {
-    v.as_f64().expect("number")
+    match v {
+        Value::String(s) => s.parse().expect("decimal input"),
+        _ => v.as_f64().expect("number"),
+    }
 }
 
 /// log10 of the smallest positive subnormal f64 (values below half of it round to 0).
