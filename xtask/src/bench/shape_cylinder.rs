@@ -1,7 +1,7 @@
 //! Error-vs-runtime benchmarks of feature sharpening (Fig. 1f): the cone height Z(z) against the
 //! quadrature order, Eq. CylinderStretch against mpmath, and the cusp fit against its window.
 
-use super::{BenchOpts, Row, time_per_call};
+use crate::bench::{BenchOpts, Row, time_per_call};
 use elastocap_shape::cylinder::{Cone, CylinderConvention, DEFAULT_ORDER, stretch};
 use serde_json::Value;
 
@@ -78,6 +78,19 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
                 "z/a in [1e-9, 1e12], {} points; time per Z(z) incl. rule construction",
                 cases.len()
             ),
+        ));
+        let zs: Vec<f64> = cases.iter().map(|c| c.0).collect();
+        let secs = time_per_call(budget, || {
+            cone.profile(&zs, order).map(|p| p.len()).unwrap_or(0)
+        }) / zs.len() as f64;
+        rows.push(row(
+            "cone profile (R, Z): rule built once per call",
+            "order",
+            order as f64,
+            err,
+            "max rel error of Z vs closed form",
+            secs,
+            "same points; time per profile point",
         ));
     }
 

@@ -9,7 +9,7 @@ use elastocap_special::GaussLegendre;
 pub const MAX_ORDER: usize = 512;
 
 /// Quadrature order (nodes per panel) giving Z(z) to ≈ 1e-15 relative for every z: measured max
-/// error 7e-16 over z/a ∈ [1e-9, 1e12] against the closed form (higher orders only add round-off;
+/// error 2.2e-16 over z/a ∈ [1e-9, 1e12] against the closed form (order 12: 5e-13, order 8: 2e-9;
 /// see `cargo xtask bench shape`).
 pub const DEFAULT_ORDER: usize = 16;
 
