@@ -101,7 +101,7 @@ fn fig1f(ctx: &mut Ctx) -> anyhow::Result<()> {
             .collect();
         b = b
             .with(Series::line(
-                &format!("θ = {theta}, l_γ = {l}: p = {:.6}", fit.exponent),
+                &format!("θ = {theta}, l_γ = {l}: p = {:.7}", fit.exponent),
                 pts.clone(),
                 color(i),
             ))

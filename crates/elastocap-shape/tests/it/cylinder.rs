@@ -550,3 +550,19 @@ fn radius_inverse_and_profile_are_consistent() {
     assert_eq!(Cone::new(0.1, 1.0).deformed_radius(0.0).unwrap(), 0.0);
     assert_eq!(Cone::new(0.1, 1.0).deformed_height(0.0, 4).unwrap(), 0.0);
 }
+
+#[test]
+fn cone_slices_are_cylinders_of_radius_theta_z() {
+    // λ(z) of the cone is the cylinder stretch at γ/(μρ) = −l_γ/(θz).
+    for cone in cones() {
+        for &z in &[1e-6, 0.03, 1.0, 40.0] {
+            let want = stretch(cone.convention, -cone.l_gamma / (cone.theta * z)).unwrap();
+            assert!(
+                rel(cone.stretch(z).unwrap(), want) <= 2.0 * STRETCH_REL_TOL,
+                "{cone:?} z = {z}"
+            );
+            let r = cone.theta * z / want.sqrt();
+            assert!(rel(cone.deformed_radius(z).unwrap(), r) <= 2.0 * STRETCH_REL_TOL);
+        }
+    }
+}
