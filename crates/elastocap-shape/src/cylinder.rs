@@ -62,6 +62,12 @@ impl CylinderConvention {
     }
 
     /// c = 1/(4K) in x = c·γ/(μρ): 1/4 for the paper, 1/2 for the standard energy.
+    ///
+    /// ```
+    /// use elastocap_shape::CylinderConvention::*;
+    /// assert_eq!((Paper.tension_factor(), NeoHookean.tension_factor()), (0.25, 0.5));
+    /// assert_eq!((Paper.elastic_factor(), NeoHookean.elastic_factor()), (1.0, 0.5));
+    /// ```
     pub fn tension_factor(self) -> f64 {
         match self {
             CylinderConvention::Paper => 0.25,

@@ -126,6 +126,10 @@ impl Cone {
     }
 
     /// a = c·l_γ/θ: the height below which the slices are thin cylinders (λ ≫ 1).
+    ///
+    /// ```
+    /// assert_eq!(elastocap_shape::Cone::new(0.5, 2.0).tip_length(), 1.0); // c = 1/4
+    /// ```
     pub fn tip_length(&self) -> f64 {
         self.convention.tension_factor() * self.l_gamma / self.theta
     }
@@ -248,6 +252,14 @@ impl Cone {
     ///
     /// # Errors
     /// As [`deformed_height`](Self::deformed_height), for the first bad z.
+    ///
+    /// ```
+    /// use elastocap_shape::cylinder::{Cone, DEFAULT_ORDER};
+    /// let cone = Cone::new(0.25, 1.0); // a = 1
+    /// let p = cone.profile(&[0.0, 10.0], DEFAULT_ORDER).unwrap();
+    /// assert_eq!((p[0].radius, p[0].height), (0.0, 0.0));
+    /// assert!((p[1].height - 15.55434081066682).abs() < 1e-13); // Z/a at z/a = 10 (mpmath)
+    /// ```
     pub fn profile(&self, z: &[f64], order: usize) -> Result<Vec<ConePoint>, Error> {
         self.validate()?;
         let rule = rule(order)?;
@@ -320,6 +332,14 @@ impl Cone {
     ///
     /// # Errors
     /// As [`deformed_height`](Self::deformed_height); z must be > 0.
+    ///
+    /// ```
+    /// use elastocap_shape::cylinder::{Cone, DEFAULT_ORDER};
+    /// let cone = Cone::new(0.25, 1.0); // a = 1
+    /// // At z = a: 0.29953341691736958… (closed form, data/gen-cylinder-reference.py).
+    /// let p = cone.local_exponent(1.0, DEFAULT_ORDER).unwrap();
+    /// assert!((p - 0.2995334169173696).abs() < 1e-14);
+    /// ```
     pub fn local_exponent(&self, z: f64, order: usize) -> Result<f64, Error> {
         self.validate()?;
         if !(z.is_finite() && z > 0.0) {
@@ -419,12 +439,24 @@ impl Cone {
 
     /// Leading-order excess of the local cusp exponent over 1/4 at deformed radius R:
     /// (15√2/224)·(R/(c·l_γ))^{3/2} (from the expansion in (z/a)² given in the type's docs).
+    ///
+    /// ```
+    /// use elastocap_shape::cylinder::Cone;
+    /// let cone = Cone::new(0.3, 4.0); // c·l_γ = 1
+    /// assert!((cone.cusp_exponent_bias(1e-2) - 15.0 * 2f64.sqrt() / 224.0 * 1e-3).abs() < 1e-17);
+    /// ```
     pub fn cusp_exponent_bias(&self, r: f64) -> f64 {
         15.0 * 2f64.sqrt() / 224.0
             * (r / (self.convention.tension_factor() * self.l_gamma)).powf(1.5)
     }
 
     /// The exact tip law's prefactor K in Z ≃ K R^{1/4}: K = 3(2c)^{3/4} θ⁻¹ l_γ^{3/4} (Eq. cusp).
+    ///
+    /// ```
+    /// use elastocap_shape::cylinder::Cone;
+    /// let k = Cone::new(0.5, 16.0).cusp_prefactor(); // 3·2^{-3/4}·8/0.5
+    /// assert!((k - 3.0 * 2f64.powf(-0.75) * 16.0).abs() < 1e-13);
+    /// ```
     pub fn cusp_prefactor(&self) -> f64 {
         self.convention.cusp_reduced_prefactor() * self.l_gamma.powf(0.75) / self.theta
     }
@@ -433,6 +465,11 @@ impl Cone {
 impl CylinderConvention {
     /// C = 3(2c)^{3/4} in Z ≃ C θ⁻¹ l_γ^{3/4} R^{1/4} (Eq. cusp with its prefactor): 3·2^{−3/4} for
     /// the paper's energy, 3 for the standard one.
+    ///
+    /// ```
+    /// use elastocap_shape::CylinderConvention;
+    /// assert_eq!(CylinderConvention::NeoHookean.cusp_reduced_prefactor(), 3.0);
+    /// ```
     pub fn cusp_reduced_prefactor(self) -> f64 {
         3.0 * (2.0 * self.tension_factor()).powf(0.75)
     }
