@@ -9,7 +9,6 @@
 
 use crate::Error;
 use crate::predicates::{in_sphere_sos, orient};
-use std::collections::HashMap;
 
 const NONE: u32 = u32::MAX;
 
@@ -34,6 +33,74 @@ struct Tri {
     alive: Vec<bool>,
     free: Vec<u32>,
     rng: u64,
+}
+
+/// Unmatched faces of new cells around the inserted point, keyed by their edge on the cavity
+/// boundary: a small open-addressing table, cleared by its list of used slots.
+struct Links {
+    slots: Vec<((u32, u32), u32, usize)>,
+    used: Vec<usize>,
+    open: usize,
+}
+
+impl Default for Links {
+    fn default() -> Self {
+        Links {
+            slots: vec![((NONE, NONE), 0, 0); 1024],
+            used: Vec::new(),
+            open: 0,
+        }
+    }
+}
+
+impl Links {
+    fn clear(&mut self) {
+        for &u in &self.used {
+            self.slots[u].0 = (NONE, NONE);
+        }
+        self.used.clear();
+        self.open = 0;
+    }
+
+    /// Returns the cell waiting for `key` (removing it), or stores `(id, j)` under `key`.
+    fn take_or_put(&mut self, key: (u32, u32), id: u32, j: usize) -> Option<(u32, usize)> {
+        if 2 * (self.used.len() + 1) > self.slots.len() {
+            // Rare huge cavity: grow and re-insert the open entries.
+            let old: Vec<_> = self
+                .used
+                .iter()
+                .map(|&u| self.slots[u])
+                .filter(|s| s.0.0 != NONE)
+                .collect();
+            let n = 2 * self.slots.len();
+            self.slots = vec![((NONE, NONE), 0, 0); n];
+            self.used.clear();
+            self.open = 0;
+            for (k, i, jj) in old {
+                self.take_or_put(k, i, jj);
+            }
+        }
+        let mask = self.slots.len() - 1;
+        let mut h = ((key.0 as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ (key.1 as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)) as usize;
+        loop {
+            h &= mask;
+            let s = self.slots[h];
+            if s.0 == key {
+                // Tombstone: keep the probe chain intact.
+                self.slots[h].0 = (NONE, NONE - 1);
+                self.open -= 1;
+                return Some((s.1, s.2));
+            }
+            if s.0.0 == NONE && s.0.1 == NONE {
+                self.slots[h] = (key, id, j);
+                self.used.push(h);
+                self.open += 1;
+                return None;
+            }
+            h += 1;
+        }
+    }
 }
 
 /// The Delaunay tetrahedralisation of `points` (indices into `points`, positively oriented).
@@ -100,7 +167,7 @@ fn delaunay_ordered(
     let mut last = 0u32;
     let mut cavity = Vec::new();
     let mut boundary: Vec<Face> = Vec::new();
-    let mut links: HashMap<(u32, u32), (u32, usize)> = HashMap::new();
+    let mut links = Links::default();
     for &i in &order {
         last = t.insert(i as u32, last, &mut cavity, &mut boundary, &mut links)?;
     }
@@ -198,7 +265,7 @@ impl Tri {
         start: u32,
         cavity: &mut Vec<u32>,
         boundary: &mut Vec<Face>,
-        links: &mut HashMap<(u32, u32), (u32, usize)>,
+        links: &mut Links,
     ) -> Result<u32, Error> {
         let c0 = self.locate(p, start)?;
         for &w in &self.v[c0 as usize] {
@@ -295,16 +362,14 @@ impl Tri {
                     }
                 }
                 let key = (e[0].min(e[1]), e[0].max(e[1]));
-                if let Some((other, oj)) = links.remove(&key) {
+                if let Some((other, oj)) = links.take_or_put(key, id, j) {
                     self.n[id as usize][j] = other;
                     self.n[other as usize][oj] = id;
-                } else {
-                    links.insert(key, (id, j));
                 }
             }
             created = id;
         }
-        if !links.is_empty() {
+        if links.open != 0 {
             return Err(Error::Degenerate {
                 what: format!("cavity of point {p} is not a ball"),
             });
@@ -319,6 +384,7 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+    use std::collections::HashMap;
 
     fn vol6(p: &[[f64; 3]], t: &[usize; 4]) -> f64 {
         orient(&p[t[0]], &p[t[1]], &p[t[2]], &p[t[3]])

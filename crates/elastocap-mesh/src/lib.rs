@@ -14,11 +14,24 @@
 //! assert_eq!(topo.surface_euler_characteristic(), 2);
 //! ```
 #![warn(missing_docs)]
+// Index loops over x, y, z components read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
 
 mod delaunay;
+mod generate;
+mod mesh;
 mod predicates;
+mod quality;
+mod solid;
+
+pub use mesh::{TetMesh, Topology};
+pub use solid::Solid;
 
 pub use delaunay::delaunay;
+pub use generate::{
+    MAX_VERTICES, MeshOptions, MeshReport, ball, estimate_vertices, mesh_solid, mesh_solid_with,
+};
+pub use quality::{EdgeStats, Quality, SLIVER_DIHEDRAL_DEG, dihedral_angles, radius_ratio};
 
 use std::path::PathBuf;
 

@@ -1,1 +1,4 @@
 //! Integration tests of elastocap-mesh (one binary; modules are added beside this file).
+
+mod ball;
+mod solids;

@@ -1,0 +1,569 @@
+//! Disordered point sets in a convex solid and their tetrahedral mesh.
+//!
+//! 1. Boundary: fixed points on sharp features, then dart throwing of uniform boundary samples
+//!    and a few repulsion sweeps, each followed by projection back onto the true boundary.
+//! 2. Interior: Bridson's Poisson-disk sampling seeded from the boundary points, keeping away
+//!    from the boundary.
+//! 3. Optimal-Delaunay-triangulation (ODT) smoothing of interior points: each moves to the
+//!    volume-weighted mean of its cells' circumcentres, re-triangulating after every sweep.
+//! 4. Sliver removal by random perturbation of a sliver's interior vertices, kept only where
+//!    the worst dihedral angle around the vertex improves.
+//!
+//! The Delaunay tetrahedralisation of points of a convex set fills their convex hull, so
+//! every cell lies in the solid and the boundary triangles are the hull of the boundary points.
+
+use crate::delaunay::delaunay;
+use crate::mesh::{TetMesh, dot, norm, sub};
+use crate::quality::{SLIVER_DIHEDRAL_DEG, dihedral_angles};
+use crate::{Error, Solid};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The largest mesh we agree to build (estimated vertices); about 1 GB of working memory.
+pub const MAX_VERTICES: usize = 5_000_000;
+
+/// Volume per interior vertex in units of a³, chosen so that the mean edge length comes out at
+/// the target a after smoothing (measured: see the edge-length test).
+const VOLUME_PER_VERTEX: f64 = 0.62;
+/// Poisson-disk radius of interior points in units of a (sets the density before smoothing).
+const POISSON_RADIUS: f64 = 0.70;
+/// Interior points keep at least this distance from the boundary, in units of a (a regular
+/// tetrahedron of edge a has height 0.816·a).
+const BOUNDARY_GAP: f64 = 0.55;
+
+/// Settings of the mesher; the defaults are what [`ball`] and [`mesh_solid`] use.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshOptions {
+    /// Repulsion sweeps on the boundary.
+    pub surface_sweeps: usize,
+    /// ODT smoothing sweeps of interior points.
+    pub smoothing_sweeps: usize,
+    /// Rounds of sliver perturbation.
+    pub sliver_rounds: usize,
+    /// Refuse meshes estimated to need more vertices than this.
+    pub max_vertices: usize,
+}
+
+impl Default for MeshOptions {
+    fn default() -> Self {
+        MeshOptions {
+            surface_sweeps: 30,
+            smoothing_sweeps: 6,
+            sliver_rounds: 12,
+            max_vertices: MAX_VERTICES,
+        }
+    }
+}
+
+/// What the mesher did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshReport {
+    /// Boundary vertices.
+    pub boundary_vertices: usize,
+    /// Interior vertices.
+    pub interior_vertices: usize,
+    /// Slivers (dihedral angle below [`SLIVER_DIHEDRAL_DEG`]) before sliver removal.
+    pub slivers_before: usize,
+    /// Slivers left.
+    pub slivers_after: usize,
+    /// Sliver-removal rounds run.
+    pub sliver_rounds: usize,
+    /// Flat tetrahedra peeled off the boundary.
+    pub peeled: usize,
+}
+
+/// A disordered tetrahedral mesh of the ball of radius `radius` centred at the origin with
+/// typical edge length `edge` (the a of the paper's Methods, "Microscopic Model"; R = 1,
+/// a = 0.2 there), deterministic for a given `seed`.
+///
+/// Boundary vertices lie on the sphere to rounding; the volume falls short of 4πR³/3 by the
+/// caps cut off by the flat boundary triangles, relative error ≈ 3⟨s²⟩/(8R²) for surface edges s.
+///
+/// Errors: `radius` or `edge` not finite and positive, `edge` > `radius`, or more than
+/// [`MAX_VERTICES`] vertices needed.
+///
+/// ```
+/// let m = elastocap_mesh::ball(1.0, 0.4, 1).unwrap();
+/// let exact = 4.0 / 3.0 * std::f64::consts::PI;
+/// // Polyhedral approximation: 3a²/8 = 6 % short for a = 0.4, within a factor of 2.
+/// let deficit = 1.0 - m.volume() / exact;
+/// assert!(deficit > 0.03 && deficit < 0.12, "{deficit}");
+/// ```
+pub fn ball(radius: f64, edge: f64, seed: u64) -> Result<TetMesh, Error> {
+    mesh_solid(&Solid::Ball { radius }, edge, seed)
+}
+
+/// A disordered tetrahedral mesh of a convex [`Solid`] with typical edge `edge`.
+pub fn mesh_solid(solid: &Solid, edge: f64, seed: u64) -> Result<TetMesh, Error> {
+    mesh_solid_with(solid, edge, seed, &MeshOptions::default()).map(|(m, _)| m)
+}
+
+/// Estimated vertex count of a mesh of `solid` at edge `edge`.
+pub fn estimate_vertices(solid: &Solid, edge: f64) -> f64 {
+    solid.volume() / (VOLUME_PER_VERTEX * edge.powi(3))
+        + solid.area() / (0.75f64.sqrt() * edge * edge)
+}
+
+/// [`mesh_solid`] with explicit settings, also returning what was done.
+pub fn mesh_solid_with(
+    solid: &Solid,
+    edge: f64,
+    seed: u64,
+    opts: &MeshOptions,
+) -> Result<(TetMesh, MeshReport), Error> {
+    solid.validate()?;
+    if !(edge.is_finite() && edge > 0.0) {
+        return Err(Error::InvalidParameter {
+            name: "edge",
+            value: edge,
+            allowed: "finite and > 0",
+        });
+    }
+    if edge > 0.5 * solid.min_dimension() {
+        return Err(Error::InvalidParameter {
+            name: "edge",
+            value: edge,
+            allowed: "at most half the smallest dimension of the body",
+        });
+    }
+    let est = estimate_vertices(solid, edge);
+    if est > opts.max_vertices as f64 {
+        return Err(Error::TooLarge {
+            name: "edge",
+            estimated: est,
+            limit: opts.max_vertices,
+        });
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let h = edge;
+    let (surface, n_fixed) = boundary_points(solid, h, opts.surface_sweeps, &mut rng);
+    let ns = surface.len();
+    let mut pts = surface;
+    interior_points(solid, h, &mut pts, &mut rng);
+
+    let movable = |solid: &Solid, p: [f64; 3]| {
+        solid.contains(p) && solid.boundary_distance(p) >= 0.5 * BOUNDARY_GAP * h
+    };
+    let _ = n_fixed;
+    for _ in 0..opts.smoothing_sweeps {
+        let tets = delaunay(&pts)?;
+        let mut acc = vec![[0.0f64; 4]; pts.len()];
+        for t in &tets {
+            let p = t.map(|i| pts[i]);
+            let (c, v) = circumcentre_volume(p);
+            for &i in t {
+                if i >= ns {
+                    for k in 0..3 {
+                        acc[i][k] += v * c[k];
+                    }
+                    acc[i][3] += v;
+                }
+            }
+        }
+        for i in ns..pts.len() {
+            if acc[i][3] <= 0.0 {
+                continue;
+            }
+            let q = [
+                acc[i][0] / acc[i][3],
+                acc[i][1] / acc[i][3],
+                acc[i][2] / acc[i][3],
+            ];
+            if norm(sub(q, pts[i])) < 0.5 * h && movable(solid, q) {
+                pts[i] = q;
+            }
+        }
+    }
+
+    // Sliver removal.
+    let triangulate = |pts: &[[f64; 3]]| -> Result<(Vec<[usize; 4]>, usize), Error> {
+        let mut t = delaunay(pts)?;
+        let peeled = peel_flat_boundary_tets(pts, &mut t, ns);
+        Ok((t, peeled))
+    };
+    let (mut tets, mut peeled) = triangulate(&pts)?;
+    let worst = |pts: &[[f64; 3]], tets: &[[usize; 4]]| {
+        let mut w = vec![f64::INFINITY; pts.len()];
+        let mut bad = Vec::new();
+        for t in tets {
+            let d = dihedral_angles(t.map(|i| pts[i]))
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min)
+                .to_degrees();
+            for &i in t {
+                w[i] = w[i].min(d);
+            }
+            if d < SLIVER_DIHEDRAL_DEG {
+                bad.push(*t);
+            }
+        }
+        (w, bad)
+    };
+    let (mut w, mut bad) = worst(&pts, &tets);
+    let slivers_before = bad.len();
+    let mut rounds = 0;
+    for _ in 0..opts.sliver_rounds {
+        let mut chosen: Vec<usize> = bad
+            .iter()
+            .flat_map(|t| t.iter().copied())
+            .filter(|&i| i >= ns)
+            .collect();
+        chosen.sort_unstable();
+        chosen.dedup();
+        if chosen.is_empty() {
+            break;
+        }
+        rounds += 1;
+        let old: Vec<[f64; 3]> = chosen.iter().map(|&i| pts[i]).collect();
+        for &i in &chosen {
+            for _ in 0..8 {
+                let d = [
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                ];
+                let q = [
+                    pts[i][0] + 0.2 * h * d[0],
+                    pts[i][1] + 0.2 * h * d[1],
+                    pts[i][2] + 0.2 * h * d[2],
+                ];
+                if movable(solid, q) {
+                    pts[i] = q;
+                    break;
+                }
+            }
+        }
+        let (t2, p2) = triangulate(&pts)?;
+        let (w2, _) = worst(&pts, &t2);
+        let mut reverted = false;
+        for (k, &i) in chosen.iter().enumerate() {
+            if w2[i] < w[i] {
+                pts[i] = old[k];
+                reverted = true;
+            }
+        }
+        (tets, peeled) = if reverted {
+            triangulate(&pts)?
+        } else {
+            (t2, p2)
+        };
+        (w, bad) = worst(&pts, &tets);
+    }
+    let _ = bad;
+    let mesh = TetMesh::new(pts, tets)?;
+    let report = MeshReport {
+        boundary_vertices: ns,
+        interior_vertices: mesh.vertices.len() - ns,
+        slivers_before,
+        slivers_after: mesh.quality().slivers,
+        sliver_rounds: rounds,
+        peeled,
+    };
+    Ok((mesh, report))
+}
+
+/// Removes slivers whose four vertices are boundary points (index < `ns`) and two of whose faces
+/// are on the boundary, which flips the boundary edge they share to the other diagonal.
+///
+/// The Delaunay cells of a convex point set fill the convex hull, and the hull of points on a
+/// surface that is straight along its generators (cylinder, cone) has long thin facets spanning
+/// several rows of points, with flat cells under them; peeling those cells leaves the boundary
+/// on the same points, off the hull by the cells' negligible thickness. Points on a sphere never
+/// form such cells: their circumsphere is the sphere itself, which contains every interior point.
+/// A peel is skipped when the new boundary edge is already on the boundary (non-manifold).
+fn peel_flat_boundary_tets(pts: &[[f64; 3]], tets: &mut Vec<[usize; 4]>, ns: usize) -> usize {
+    use std::collections::{HashMap, HashSet};
+    let mut peeled = 0;
+    let flat_on_boundary = |t: &[usize; 4]| {
+        t.iter().all(|&i| i < ns)
+            && dihedral_angles(t.map(|i| pts[i]))
+                .iter()
+                .any(|d| d.to_degrees() < SLIVER_DIHEDRAL_DEG)
+    };
+    if !tets.iter().any(flat_on_boundary) {
+        return 0;
+    }
+    for _pass in 0..50 {
+        let mut faces: HashMap<[usize; 3], u8> = HashMap::with_capacity(2 * tets.len());
+        let key = |t: &[usize; 4], f: &[usize; 3]| {
+            let mut k = f.map(|j| t[j]);
+            k.sort_unstable();
+            k
+        };
+        for t in tets.iter() {
+            for f in &crate::mesh::FACES {
+                *faces.entry(key(t, f)).or_insert(0) += 1;
+            }
+        }
+        let mut surface_edges: HashSet<[usize; 2]> = HashSet::new();
+        for (f, &c) in &faces {
+            if c == 1 {
+                surface_edges.insert([f[0], f[1]]);
+                surface_edges.insert([f[1], f[2]]);
+                surface_edges.insert([f[0], f[2]]);
+            }
+        }
+        let mut touched: HashSet<[usize; 3]> = HashSet::new();
+        let mut remove = vec![false; tets.len()];
+        let mut any = false;
+        for (ti, t) in tets.iter().enumerate() {
+            if t.iter().any(|&i| i >= ns) {
+                continue;
+            }
+            let bnd: Vec<usize> = (0..4)
+                .filter(|&k| faces[&key(t, &crate::mesh::FACES[k])] == 1)
+                .collect();
+            if bnd.len() != 2 {
+                continue;
+            }
+            let d = dihedral_angles(t.map(|i| pts[i]))
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min)
+                .to_degrees();
+            if d >= SLIVER_DIHEDRAL_DEG {
+                continue;
+            }
+            // Boundary faces are opposite vertices bnd[0], bnd[1]: those two span the new edge.
+            let (c, e) = (t[bnd[0]], t[bnd[1]]);
+            let new_edge = [c.min(e), c.max(e)];
+            if surface_edges.contains(&new_edge) {
+                continue;
+            }
+            let fk: Vec<[usize; 3]> = crate::mesh::FACES.iter().map(|f| key(t, f)).collect();
+            if fk.iter().any(|f| touched.contains(f)) {
+                continue;
+            }
+            touched.extend(fk);
+            surface_edges.insert(new_edge);
+            remove[ti] = true;
+            any = true;
+            peeled += 1;
+        }
+        if !any {
+            break;
+        }
+        let mut k = 0;
+        tets.retain(|_| {
+            k += 1;
+            !remove[k - 1]
+        });
+    }
+    peeled
+}
+
+/// Centre of the circumsphere and volume of a tetrahedron.
+fn circumcentre_volume(p: [[f64; 3]; 4]) -> ([f64; 3], f64) {
+    let (a, b, c) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[3], p[0]));
+    let bc = crate::mesh::cross(b, c);
+    let six_v = dot(a, bc);
+    let (ca, ab) = (crate::mesh::cross(c, a), crate::mesh::cross(a, b));
+    let (la, lb, lc) = (dot(a, a), dot(b, b), dot(c, c));
+    let mut o = [0.0; 3];
+    for k in 0..3 {
+        o[k] = p[0][k] + (la * bc[k] + lb * ca[k] + lc * ab[k]) / (2.0 * six_v);
+    }
+    (o, six_v / 6.0)
+}
+
+/// A uniform grid of buckets (linked lists) for neighbour queries within `cell`.
+struct Grid {
+    lo: [f64; 3],
+    cell: f64,
+    dims: [usize; 3],
+    head: Vec<u32>,
+    next: Vec<u32>,
+}
+
+impl Grid {
+    fn new(half: [f64; 3], cell: f64) -> Self {
+        let lo = [-half[0] - cell, -half[1] - cell, -half[2] - cell];
+        let dims = [0, 1, 2].map(|k| ((2.0 * half[k] + 2.0 * cell) / cell).ceil() as usize + 1);
+        Grid {
+            lo,
+            cell,
+            dims,
+            head: vec![u32::MAX; dims[0] * dims[1] * dims[2]],
+            next: Vec::new(),
+        }
+    }
+    fn coord(&self, p: [f64; 3]) -> [usize; 3] {
+        [0, 1, 2].map(|k| {
+            (((p[k] - self.lo[k]) / self.cell).floor().max(0.0) as usize).min(self.dims[k] - 1)
+        })
+    }
+    fn insert(&mut self, i: usize, p: [f64; 3]) {
+        let c = self.coord(p);
+        let id = (c[2] * self.dims[1] + c[1]) * self.dims[0] + c[0];
+        if self.next.len() <= i {
+            self.next.resize(i + 1, u32::MAX);
+        }
+        self.next[i] = self.head[id];
+        self.head[id] = i as u32;
+    }
+    /// Calls `f` on every stored index in the 27 cells around `p`.
+    fn near(&self, p: [f64; 3], mut f: impl FnMut(usize)) {
+        let c = self.coord(p);
+        for z in c[2].saturating_sub(1)..=(c[2] + 1).min(self.dims[2] - 1) {
+            for y in c[1].saturating_sub(1)..=(c[1] + 1).min(self.dims[1] - 1) {
+                for x in c[0].saturating_sub(1)..=(c[0] + 1).min(self.dims[0] - 1) {
+                    let mut j = self.head[(z * self.dims[1] + y) * self.dims[0] + x];
+                    while j != u32::MAX {
+                        f(j as usize);
+                        j = self.next[j as usize];
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn dist2(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let d = sub(a, b);
+    dot(d, d)
+}
+
+/// Boundary points: fixed feature points first, then relaxed free points. Returns the points
+/// and how many are fixed.
+fn boundary_points(
+    solid: &Solid,
+    h: f64,
+    sweeps: usize,
+    rng: &mut ChaCha8Rng,
+) -> (Vec<[f64; 3]>, usize) {
+    let mut pts = solid.feature_points(h, rng);
+    let nf = pts.len();
+    // Hexagonal packing at spacing h has √3/2·h² of area per point.
+    let target = (solid.free_area() / (0.75f64.sqrt() * h * h)).round() as usize;
+    let target = target.saturating_sub(nf / 4).max(4);
+    let half = solid.half_box();
+    let r_min = 0.75 * h;
+    let mut grid = Grid::new(half, h);
+    for (i, &p) in pts.iter().enumerate() {
+        grid.insert(i, p);
+    }
+    // Dart throwing: uniform samples kept when no kept point is nearer than r_min.
+    let mut misses = 0;
+    while pts.len() < nf + target && misses < 50 * target {
+        let p = solid.sample_free(rng);
+        let mut ok = true;
+        grid.near(p, |j| ok &= dist2(p, pts[j]) >= r_min * r_min);
+        if ok {
+            grid.insert(pts.len(), p);
+            pts.push(p);
+            misses = 0;
+        } else {
+            misses += 1;
+        }
+    }
+    // Repulsion within 1.2 h, then back onto the boundary.
+    let cutoff = 1.2 * h;
+    for _ in 0..sweeps {
+        let mut grid = Grid::new(half, cutoff);
+        for (i, &p) in pts.iter().enumerate() {
+            grid.insert(i, p);
+        }
+        let mut moved = pts.clone();
+        for i in nf..pts.len() {
+            let p = pts[i];
+            let mut f = [0.0; 3];
+            grid.near(p, |j| {
+                if j == i {
+                    return;
+                }
+                let d = sub(p, pts[j]);
+                let l = norm(d);
+                if l < cutoff && l > 0.0 {
+                    let s = (cutoff - l) / l;
+                    for k in 0..3 {
+                        f[k] += s * d[k];
+                    }
+                }
+            });
+            let q = [p[0] + 0.15 * f[0], p[1] + 0.15 * f[1], p[2] + 0.15 * f[2]];
+            moved[i] = solid.project(q);
+        }
+        pts = moved;
+    }
+    // Free points that slid onto a feature next to a fixed point would make slivers.
+    let mut grid = Grid::new(half, h);
+    let mut kept = Vec::with_capacity(pts.len());
+    for (i, &p) in pts.iter().enumerate() {
+        let mut ok = true;
+        grid.near(p, |j| {
+            ok &= dist2(p, kept_at(&kept, j)) >= (0.5 * h) * (0.5 * h)
+        });
+        if ok || i < nf {
+            grid.insert(kept.len(), p);
+            kept.push(p);
+        }
+    }
+    (kept, nf)
+}
+
+fn kept_at(kept: &[[f64; 3]], j: usize) -> [f64; 3] {
+    kept[j]
+}
+
+/// Bridson's Poisson-disk sampling of the interior, seeded from the boundary points.
+fn interior_points(solid: &Solid, h: f64, pts: &mut Vec<[f64; 3]>, rng: &mut ChaCha8Rng) {
+    let r = POISSON_RADIUS * h;
+    let gap = BOUNDARY_GAP * h;
+    let half = solid.half_box();
+    let mut grid = Grid::new(half, r);
+    for (i, &p) in pts.iter().enumerate() {
+        grid.insert(i, p);
+    }
+    let target = (solid.volume() / (VOLUME_PER_VERTEX * h.powi(3))) as usize + 1;
+    let mut active: Vec<usize> = (0..pts.len()).collect();
+    // One seed deep inside in case the boundary's annuli miss the interior (small bodies).
+    let centre = [0.0, 0.0, 0.0];
+    if solid.contains(centre) && solid.boundary_distance(centre) >= gap {
+        let mut ok = true;
+        grid.near(centre, |j| ok &= dist2(centre, pts[j]) >= r * r);
+        if ok {
+            grid.insert(pts.len(), centre);
+            active.push(pts.len());
+            pts.push(centre);
+        }
+    }
+    let start = pts.len();
+    while let Some(k) = (!active.is_empty()).then(|| rng.random_range(0..active.len())) {
+        let c = pts[active[k]];
+        let mut found = false;
+        for _ in 0..24 {
+            // Uniform in the shell r..2r.
+            let (u, z, t): (f64, f64, f64) = (
+                rng.random(),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(0.0..std::f64::consts::TAU),
+            );
+            let rad = r * (1.0 + 7.0 * u).cbrt();
+            let s = (1.0 - z * z).sqrt();
+            let q = [
+                c[0] + rad * s * t.cos(),
+                c[1] + rad * s * t.sin(),
+                c[2] + rad * z,
+            ];
+            if !solid.contains(q) || solid.boundary_distance(q) < gap {
+                continue;
+            }
+            let mut ok = true;
+            grid.near(q, |j| ok &= dist2(q, pts[j]) >= r * r);
+            if ok {
+                grid.insert(pts.len(), q);
+                active.push(pts.len());
+                pts.push(q);
+                found = true;
+                break;
+            }
+        }
+        if !found {
+            active.swap_remove(k);
+        }
+        if pts.len() - start > 4 * target + 16 {
+            break;
+        }
+    }
+}
