@@ -235,13 +235,13 @@ fn regress(filters: &[String], json: bool, bless: bool) -> anyhow::Result<()> {
 fn bench_main(areas: &[String], quick: bool, python: bool, report: &Path) -> anyhow::Result<()> {
     let opts = bench::BenchOpts { quick, python };
     let known = bench::areas();
+    let mut rows = Vec::new();
     for a in areas {
         if !known.iter().any(|(n, _)| n == a) {
             let names: Vec<&str> = known.iter().map(|(n, _)| *n).collect();
             bail!("unknown bench area `{a}`; valid: {}", names.join(", "));
         }
     }
-    let mut rows = Vec::new();
     for (name, run) in known {
         if !areas.is_empty() && !areas.iter().any(|a| a == name) {
             continue;

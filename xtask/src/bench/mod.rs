@@ -10,6 +10,7 @@ mod mesh;
 /// Markdown and plot output.
 pub mod report;
 mod shape;
+mod shape_cylinder;
 mod special;
 
 /// One measurement: a method at one setting of its accuracy knob.
@@ -45,12 +46,13 @@ pub struct BenchOpts {
 /// One area's benchmark entry point.
 pub type AreaFn = fn(&BenchOpts) -> anyhow::Result<Vec<Row>>;
 
-/// Every area's benchmark entry points.
+/// Every area's benchmark entry points (an area may have several).
 pub fn areas() -> Vec<(&'static str, AreaFn)> {
     vec![
         ("special", special::run),
         ("dispersion", dispersion::run),
         ("shape", shape::run),
+        ("shape", shape_cylinder::run),
         ("mesh", mesh::run),
     ]
 }
