@@ -19,6 +19,7 @@
 
 mod delaunay;
 mod generate;
+mod io;
 mod mesh;
 mod predicates;
 mod quality;
