@@ -17,7 +17,7 @@ const FIG2F_KAPPAS: [(f64, &str); 5] = [
     (0.02, "κ̃_γ = 0.02"),
 ];
 
-const STABLE: RGBColor = RGBColor(235, 242, 250);
+const STABLE: RGBColor = RGBColor(200, 222, 245);
 const NGV: RGBColor = RGBColor(170, 170, 170);
 const UNSTABLE: RGBColor = RGBColor(120, 200, 120);
 const LEAKY: RGBColor = RGBColor(255, 255, 255);
