@@ -1,7 +1,508 @@
-//! Error-vs-runtime benchmarks of the special area.
+//! Error-vs-runtime benchmarks of the special area: each function of `elastocap-special` in
+//! each of its regimes, on the mpmath reference inputs of
+//! `crates/elastocap-special/data/reference.json`; `complex-bessel` (pure-Rust AMOS) on the same
+//! inputs through the crate's `vs_amos` example, and with `--python` SciPy's
+//! `scipy.special.spherical_jn` (scripts/bench/scipy_spherical_jn.py).
 
-use super::{BenchOpts, Row};
+use super::{BenchOpts, Row, time_per_call};
+use elastocap_special as sp;
+use num_complex::Complex64;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
-pub(super) fn run(_opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
-    Ok(vec![])
+/// Same "away from zeros" filter as the crate's tests (relative condition number of the point).
+const COND_AWAY_FROM_ZERO: f64 = 2e3;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn row(method: &str, knob: &str, kv: f64, error: f64, kind: &str, s: f64, note: &str) -> Row {
+    Row {
+        area: "special".into(),
+        method: method.into(),
+        knob: knob.into(),
+        knob_value: kv,
+        error,
+        error_kind: kind.into(),
+        seconds: s,
+        note: note.into(),
+    }
+}
+
+fn num(v: &Value) -> f64 {
+    match v {
+        Value::String(s) => s.parse().unwrap_or(f64::NAN),
+        _ => v.as_f64().unwrap_or(f64::NAN),
+    }
+}
+
+/// The regimes of `spherical_jn` reported separately (also in vs_amos.rs and the SciPy script).
+fn regime(l: u32, z: Complex64) -> &'static str {
+    let lf = f64::from(l);
+    if z.norm_sqr() <= lf + 1.5 {
+        "small |z|² ≤ l+3/2 (series)"
+    } else if z.im.abs() > 100.0 {
+        "large |Im z| > 100"
+    } else if l >= 100 {
+        "large l ≥ 100"
+    } else {
+        "moderate l < 100, |Im z| ≤ 100"
+    }
+}
+
+const REGIMES: [&str; 4] = [
+    "small |z|² ≤ l+3/2 (series)",
+    "moderate l < 100, |Im z| ≤ 100",
+    "large l ≥ 100",
+    "large |Im z| > 100",
+];
+
+pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
+    let budget = if opts.quick { 0.02 } else { 0.3 };
+    let path = root().join("crates/elastocap-special/data/reference.json");
+    let data: Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
+    let mut rows = vec![];
+
+    // --- spherical_jn, by regime, and the ratio -----------------------------------------
+    let mut pts = vec![];
+    for e in data["jn"].as_array().into_iter().flatten() {
+        let want = Complex64::new(num(&e["j_re"]), num(&e["j_im"]));
+        let ratio = Complex64::new(num(&e["ratio_re"]), num(&e["ratio_im"]));
+        if num(&e["cond"]) > COND_AWAY_FROM_ZERO || !(want.norm() > 2.3e-308) {
+            continue;
+        }
+        let l = e["l"].as_u64().unwrap_or(0) as u32;
+        pts.push((l, Complex64::new(num(&e["re"]), num(&e["im"])), want, ratio));
+    }
+    let kind = "max rel err vs mpmath (away from zeros)";
+    for reg in REGIMES {
+        let p: Vec<_> = pts.iter().filter(|p| regime(p.0, p.1) == reg).collect();
+        let err = p
+            .iter()
+            .map(|&&(l, z, w, _)| (sp::spherical_jn(l, z) - w).norm() / w.norm())
+            .fold(0.0, f64::max);
+        let t = time_per_call(budget, || {
+            p.iter()
+                .map(|&&(l, z, _, _)| sp::spherical_jn(l, z).re)
+                .sum::<f64>()
+        }) / p.len().max(1) as f64;
+        rows.push(row(
+            "spherical_jn",
+            "points",
+            p.len() as f64,
+            err,
+            kind,
+            t,
+            reg,
+        ));
+        let errr = p
+            .iter()
+            .map(|&&(l, z, _, r)| (sp::spherical_jn_ratio(l, z) - r).norm() / r.norm())
+            .fold(0.0, f64::max);
+        let tr = time_per_call(budget, || {
+            p.iter()
+                .map(|&&(l, z, _, _)| sp::spherical_jn_ratio(l, z).re)
+                .sum::<f64>()
+        }) / p.len().max(1) as f64;
+        rows.push(row(
+            "spherical_jn_ratio (Lentz)",
+            "points",
+            p.len() as f64,
+            errr,
+            kind,
+            tr,
+            reg,
+        ));
+    }
+    // Real fast path vs the complex routine on the real-axis inputs.
+    let real: Vec<_> = pts.iter().filter(|p| p.1.im == 0.0).collect();
+    let err = real
+        .iter()
+        .map(|&&(l, z, w, _)| (sp::spherical_jn_real(l, z.re) - w.re).abs() / w.re.abs())
+        .fold(0.0, f64::max);
+    let t_real = time_per_call(budget, || {
+        real.iter()
+            .map(|&&(l, z, _, _)| sp::spherical_jn_real(l, z.re))
+            .sum::<f64>()
+    }) / real.len().max(1) as f64;
+    let t_cplx = time_per_call(budget, || {
+        real.iter()
+            .map(|&&(l, z, _, _)| sp::spherical_jn(l, z).re)
+            .sum::<f64>()
+    }) / real.len().max(1) as f64;
+    rows.push(row(
+        "spherical_jn_real (real fast path)",
+        "points",
+        real.len() as f64,
+        err,
+        kind,
+        t_real,
+        &format!(
+            "real axis, all regimes; spherical_jn on the same inputs: {:.0} ns",
+            t_cplx * 1e9
+        ),
+    ));
+
+    // --- i_l -----------------------------------------------------------------------------
+    let ins: Vec<(u32, f64, f64)> = data["in"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|e| {
+            (
+                e["l"].as_u64().unwrap_or(0) as u32,
+                num(&e["x"]),
+                num(&e["i_scaled"]),
+            )
+        })
+        .filter(|p| p.2 > 2.3e-308)
+        .collect();
+    let err = ins
+        .iter()
+        .map(|&(l, x, w)| (sp::spherical_in_scaled(l, x) - w).abs() / w)
+        .fold(0.0, f64::max);
+    let t = time_per_call(budget, || {
+        ins.iter()
+            .map(|&(l, x, _)| sp::spherical_in_scaled(l, x))
+            .sum::<f64>()
+    }) / ins.len().max(1) as f64;
+    rows.push(row(
+        "spherical_in_scaled",
+        "points",
+        ins.len() as f64,
+        err,
+        "max rel err vs mpmath",
+        t,
+        "l ≤ 1000, 1e-8 ≤ x ≤ 1000",
+    ));
+
+    // --- hyp0f1 by regime ----------------------------------------------------------------
+    let hyp_regime = |b: f64, x: f64| -> &'static str {
+        if x >= 0.0 {
+            "series, x ≥ 0"
+        } else if -x <= b {
+            "series, −b ≤ x < 0"
+        } else {
+            let nu = b - 1.0;
+            let t = 2.0 * (-x).sqrt();
+            if nu.abs() <= 30.0 && t >= 40.0 + nu * nu {
+                "Hankel asymptotic, x < 0"
+            } else {
+                "backward contiguous recurrence, x < 0"
+            }
+        }
+    };
+    let hyp: Vec<(f64, f64, f64, f64)> = data["hyp0f1"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|e| (num(&e["b"]), num(&e["x"]), num(&e["f"]), num(&e["cond"])))
+        .filter(|p| p.2.is_finite() && p.2 != 0.0)
+        .collect();
+    for reg in [
+        "series, x ≥ 0",
+        "series, −b ≤ x < 0",
+        "Hankel asymptotic, x < 0",
+        "backward contiguous recurrence, x < 0",
+    ] {
+        let p: Vec<_> = hyp.iter().filter(|p| hyp_regime(p.0, p.1) == reg).collect();
+        if p.is_empty() {
+            continue;
+        }
+        let err = p
+            .iter()
+            .filter(|p| p.3 <= 1e3)
+            .map(|&&(b, x, w, _)| (sp::hyp0f1(b, x) - w).abs() / w.abs())
+            .fold(0.0, f64::max);
+        let t = time_per_call(budget, || {
+            p.iter().map(|&&(b, x, _, _)| sp::hyp0f1(b, x)).sum::<f64>()
+        }) / p.len() as f64;
+        let xmax = p.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+        rows.push(row(
+            "hyp0f1",
+            "points",
+            p.len() as f64,
+            err,
+            "max rel err vs mpmath (cond ≤ 1e3)",
+            t,
+            &format!("{reg}; 0.1 ≤ b ≤ 200, |x| ≤ {xmax:.0e}"),
+        ));
+    }
+
+    // --- ellipsoid ratios ----------------------------------------------------------------
+    let ell: Vec<(f64, f64, Option<f64>)> = data["ellipsoid"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|e| (num(&e["s"]), num(&e["asin"]), e.get("atanh").map(num)))
+        .collect();
+    for (name, near) in [
+        ("|s| < 0.1 (series)", true),
+        ("|s| ≥ 0.1 (closed forms)", false),
+    ] {
+        let p: Vec<_> = ell.iter().filter(|p| (p.0.abs() < 0.1) == near).collect();
+        let ea = p
+            .iter()
+            .map(|p| (sp::asin_sqrt_ratio(p.0) - p.1).abs() / p.1)
+            .fold(0.0, f64::max);
+        let ta = time_per_call(budget, || {
+            p.iter().map(|p| sp::asin_sqrt_ratio(p.0)).sum::<f64>()
+        }) / p.len() as f64;
+        rows.push(row(
+            "asin_sqrt_ratio (Eq. AEllipsoid)",
+            "points",
+            p.len() as f64,
+            ea / f64::EPSILON,
+            "max rel err vs mpmath in ulp (ε)",
+            ta,
+            name,
+        ));
+        let q: Vec<_> = p.iter().filter_map(|p| p.2.map(|w| (p.0, w))).collect();
+        let et = q
+            .iter()
+            .map(|&(s, w)| (sp::atanh_sqrt_ratio(s) - w).abs() / w)
+            .fold(0.0, f64::max);
+        let tt = time_per_call(budget, || {
+            q.iter().map(|p| sp::atanh_sqrt_ratio(p.0)).sum::<f64>()
+        }) / q.len().max(1) as f64;
+        rows.push(row(
+            "atanh_sqrt_ratio (Eq. Fbend)",
+            "points",
+            q.len() as f64,
+            et / f64::EPSILON,
+            "max rel err vs mpmath in ulp (ε)",
+            tt,
+            name,
+        ));
+    }
+    let tay: Vec<(String, f64, Vec<f64>)> = data["taylor"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|e| {
+            (
+                e["fn"].as_str().unwrap_or("").to_string(),
+                num(&e["s0"]),
+                e["coeffs"]
+                    .as_array()
+                    .into_iter()
+                    .flatten()
+                    .map(num)
+                    .collect(),
+            )
+        })
+        .collect();
+    let taylor = |f: &str, s0: f64, n: usize| {
+        if f == "asin" {
+            sp::asin_sqrt_ratio_taylor(s0, n)
+        } else {
+            sp::atanh_sqrt_ratio_taylor(s0, n)
+        }
+    };
+    let err = tay
+        .iter()
+        .flat_map(|(f, s0, c)| {
+            let got = taylor(f, *s0, c.len() - 1);
+            got.into_iter()
+                .zip(c.clone())
+                .map(|(g, w)| (g - w).abs() / w.abs())
+        })
+        .fold(0.0, f64::max);
+    let t = time_per_call(budget, || {
+        tay.iter()
+            .map(|(f, s0, c)| taylor(f, *s0, c.len() - 1)[1])
+            .sum::<f64>()
+    }) / tay.len().max(1) as f64;
+    rows.push(row(
+        "asin/atanh_sqrt_ratio_taylor (ODE recurrence)",
+        "order",
+        8.0,
+        err,
+        "max rel err of c_0..c_8 vs mpmath",
+        t,
+        "−100 ≤ s0 ≤ 0.99; Miller backward where f is minimal, forward otherwise",
+    ));
+
+    // --- Gauss–Legendre: order vs error of a known integral ------------------------------
+    // ∫_{-1}^{1} dx/(1+25x²) = (2/5) atan 5: poles at ±i/5 make the error fall only like
+    // ρ^{−2n}, ρ = 1/5 + √(1 + 1/25), so the knob's effect is visible over many n.
+    let exact = 0.4 * 5f64.atan();
+    let ns: &[usize] = if opts.quick {
+        &[4, 16, 64, 1000]
+    } else {
+        &[2, 4, 8, 16, 32, 64, 128, 256, 1000]
+    };
+    for &n in ns {
+        let gl = sp::GaussLegendre::new(n)?;
+        let v = gl.integrate(|x| 1.0 / (1.0 + 25.0 * x * x), -1.0, 1.0);
+        let t = time_per_call(budget, || {
+            sp::GaussLegendre::new(n)
+                .map(|g| g.integrate(|x| 1.0 / (1.0 + 25.0 * x * x), -1.0, 1.0))
+                .unwrap_or(f64::NAN)
+        });
+        let wsum: f64 = gl.weights().iter().sum();
+        rows.push(row(
+            "Gauss–Legendre (Newton + double-double polish)",
+            "n",
+            n as f64,
+            (v - exact).abs() / exact,
+            "rel err of ∫ dx/(1+25x²)",
+            t,
+            &format!(
+                "construction + one integral; |Σw − 2| = {:.1e}",
+                (wsum - 2.0).abs()
+            ),
+        ));
+    }
+
+    // --- real spherical harmonics ----------------------------------------------------------
+    for l in [10u32, 50, 200] {
+        let thetas = [0.01, 0.7, 1.2, 2.9];
+        let want = (2.0 * f64::from(l) + 1.0) / (4.0 * std::f64::consts::PI);
+        let err = thetas
+            .iter()
+            .map(|&th| {
+                let s: f64 = (-(l as i32)..=(l as i32))
+                    .map(|m| sp::real_spherical_harmonic(l, m, th, 0.3).powi(2))
+                    .sum();
+                (s - want).abs() / want
+            })
+            .fold(0.0, f64::max);
+        let t = time_per_call(budget, || {
+            sp::real_spherical_harmonic(l, (l / 2) as i32, 0.7, 0.3)
+        });
+        rows.push(row(
+            "real_spherical_harmonic",
+            "l",
+            f64::from(l),
+            err,
+            "rel err of Σ_m Y_lm² = (2l+1)/4π",
+            t,
+            "per call at m = l/2",
+        ));
+    }
+
+    // --- complex-bessel (pure-Rust AMOS) on the same inputs -----------------------------
+    match amos_rows(opts) {
+        Ok(r) => rows.extend(r),
+        Err(e) => eprintln!("special bench: complex-bessel comparison skipped: {e}"),
+    }
+    // --- SciPy -----------------------------------------------------------------------------
+    if opts.python {
+        match scipy_rows() {
+            Ok(r) => rows.extend(r),
+            Err(e) => rows.push(row(
+                "scipy.special.spherical_jn",
+                "points",
+                0.0,
+                f64::NAN,
+                kind,
+                f64::NAN,
+                &format!("python comparison failed: {e}"),
+            )),
+        }
+    }
+    Ok(rows)
+}
+
+/// Runs `cargo run --release -p elastocap-special --example vs_amos` (complex-bessel is a
+/// dev-dependency of the crate, not of xtask) and keeps its complex-bessel rows.
+fn amos_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.current_dir(root()).args([
+        "run",
+        "--release",
+        "-q",
+        "-p",
+        "elastocap-special",
+        "--example",
+        "vs_amos",
+        "--",
+    ]);
+    if opts.quick {
+        cmd.arg("--quick");
+    }
+    let out = cmd.output()?;
+    anyhow::ensure!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut rows = vec![];
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let v: Value = serde_json::from_str(line)?;
+        let method = v["method"].as_str().unwrap_or("");
+        if !method.starts_with("complex-bessel") {
+            continue;
+        }
+        rows.push(row(
+            method,
+            v["knob"].as_str().unwrap_or("points"),
+            num(&v["knob_value"]),
+            num(&v["error"]),
+            v["error_kind"].as_str().unwrap_or(""),
+            num(&v["seconds"]),
+            v["note"].as_str().unwrap_or(""),
+        ));
+    }
+    Ok(rows)
+}
+
+/// Runs scripts/bench/scipy_spherical_jn.py in target/bench-venv (created on demand).
+fn scipy_rows() -> anyhow::Result<Vec<Row>> {
+    let root = root();
+    let venv = root.join("target/bench-venv");
+    let py = venv.join("bin/python");
+    if !py.exists() {
+        let ok = Command::new("python3")
+            .arg("-m")
+            .arg("venv")
+            .arg(&venv)
+            .status()?
+            .success();
+        anyhow::ensure!(ok, "python3 -m venv failed");
+    }
+    let has = Command::new(&py)
+        .args(["-c", "import scipy, numpy"])
+        .status()?
+        .success();
+    if !has {
+        let ok = Command::new(&py)
+            .args(["-m", "pip", "install", "-q", "scipy", "numpy"])
+            .status()?
+            .success();
+        anyhow::ensure!(ok, "pip install scipy numpy failed");
+    }
+    let out = Command::new(&py)
+        .arg(root.join("scripts/bench/scipy_spherical_jn.py"))
+        .output()?;
+    anyhow::ensure!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut rows = vec![];
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let v: Value = serde_json::from_str(line)?;
+        rows.push(row(
+            &format!(
+                "scipy.special.spherical_jn (SciPy {})",
+                v["scipy"].as_str().unwrap_or("?")
+            ),
+            "points",
+            num(&v["points"]),
+            num(&v["error"]),
+            "max rel err vs mpmath (away from zeros)",
+            num(&v["seconds"]),
+            &format!(
+                "{}; {} non-finite results; vectorised NumPy call, time per element",
+                v["regime"].as_str().unwrap_or(""),
+                num(&v["nonfinite"])
+            ),
+        ));
+    }
+    Ok(rows)
 }
