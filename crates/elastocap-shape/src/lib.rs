@@ -9,6 +9,7 @@ mod ellipsoid;
 mod error;
 mod material;
 mod minimize;
+mod phase;
 mod tps;
 
 pub use critical::{CriticalPoint, critical_point, critical_point_along, gent_critical_point};
@@ -19,4 +20,8 @@ pub use ellipsoid::{
 pub use error::Error;
 pub use material::{Gent, MooneyRivlin, NeoHookean, StrainEnergy, UniaxialStretch};
 pub use minimize::{MinimaOptions, MinimaReport, Minimum, Shape};
+pub use phase::{
+    LineKind, LinePoint, Phase, PhaseGrid, TraceOptions, TransitionLine, Window, first_order_point,
+    minima_along_gamma, phase_grid, spinodal_point, transition_lines,
+};
 pub use tps::{Scalar, Tps};

@@ -293,31 +293,30 @@ pub(crate) fn minima<M: StrainEnergy>(
     Ok(report(&roots, e.lambda0, ends, opts, iters))
 }
 
-/// Minimum of $\tilde F$ near `guess` by safeguarded Newton on $\tilde F'$ (used by continuation).
-#[allow(dead_code)]
+/// Minimum of $\tilde F$ near `guess` by damped Newton on $\tilde F'$ (used by continuation).
+///
+/// Stops when the Newton step is below `tol`·λ, or when it stops shrinking (quadratic
+/// convergence has hit the rounding noise of $\tilde F'$, which for a shallow minimum,
+/// $\tilde F'' \to 0$ at a spinodal or the critical point, sits above `tol`).
 pub(crate) fn polish<M: StrainEnergy>(
     e: &Ellipsoid<M>,
     guess: f64,
     tol: f64,
 ) -> Option<(f64, [f64; 5])> {
     let mut x = guess;
+    let mut last_step = f64::INFINITY;
     for _ in 0..60 {
-        let t = e.energy_t(Tps::<5>::variable(x));
-        let d = d5_from(t.c);
+        let d = d5_from(e.energy_t(Tps::<5>::variable(x)).c);
         if d[2].is_nan() || d[2] <= 0.0 {
             return None;
         }
         let step = d[1] / d[2];
-        let xn = if step.abs() > 0.2 * x {
-            x - 0.2 * x * step.signum()
-        } else {
-            x - step
-        };
-        if (xn - x).abs() <= tol * x {
-            let d = d5_from(e.energy_t(Tps::<5>::variable(xn)).c);
-            return (d[2] > 0.0).then_some((xn, d));
+        let noise_floor = step.abs() > 0.5 * last_step && step.abs() < 1e-7 * x;
+        if step.abs() <= tol * x || noise_floor {
+            return Some((x - step, d));
         }
-        x = xn;
+        last_step = step.abs();
+        x -= step.clamp(-0.2 * x, 0.2 * x);
     }
     None
 }

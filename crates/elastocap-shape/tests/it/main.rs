@@ -4,4 +4,5 @@ mod cylinder;
 mod derivatives;
 mod energy;
 mod minima;
+mod phase;
 mod quadrature;
