@@ -358,3 +358,33 @@ fn tolerance_knob_controls_the_error() {
         last_iter = r.iterations;
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+
+    /// The method's premise: for p < 1 the cubic f(a) = a³ + a² + (3+p)a + p − 1 has exactly one root
+    /// a > 0 and f changes sign only there on a ≥ 0; for p ≥ 1 it is positive on a ≥ 0 (leaky).
+    #[test]
+    fn cubic_has_one_decaying_root_or_none(lp in -8.0f64..0.0, sign in proptest::bool::ANY, k in 0.0f64..10.0) {
+        let p = if sign { 1.0 - 10f64.powf(lp * 0.5 + 4.0) } else { 1.0 + 10f64.powf(lp) * k };
+        let f = |a: f64| a * a * a + a * a + (3.0 + p) * a + p - 1.0;
+        // q̃ with sgn γ q̃ + κ̃q̃³ = p for a passive solid with κ̃ = 0 is q̃ = p (p > 0), or active q̃ = −p
+        if p < 1.0 {
+            let (par, q) = if p > 0.0 { (Params::passive(0.0), p) } else { (Params::active(0.0), -p.min(-1e-300)) };
+            let r = par.solve(q).unwrap();
+            let a0 = 1.0 - r.e;
+            proptest::prop_assert!(a0 > 0.0);
+            for i in 0..200 {
+                let a = a0 * (i as f64 / 100.0);
+                if (a - a0).abs() > 1e-6 * a0 {
+                    proptest::prop_assert!(f(a).signum() == (a - a0).signum(), "p={p} a={a} a0={a0}");
+                }
+            }
+        } else {
+            for i in 0..200 {
+                let a = 10f64.powf(-6.0 + 0.05 * i as f64);
+                proptest::prop_assert!(f(a) > 0.0 || (p - 1.0) < 1e-12, "p={p} a={a}");
+            }
+        }
+    }
+}
