@@ -59,7 +59,7 @@ print("M -> oo: determinant = (a - 1)(a^3 + a^2 + (3 + p) a + p - 1)  [trivial f
 P = (gam + kap * q**2) * q**3
 printed = sp.Matrix([[-sp.I * (2 * mu * q**2 + P), 2 * mu * q * aT + P], [2 * q**2, sp.I * (aT**2 + q**2)]])
 Dp = sp.expand(sp.simplify(printed.det().subs(aT, q * a).subs(gam, mu * p / q - kap * q**2) / (mu * q**4)))
-print("printed Eq. Incompressible det / (mu q^4) =", sp.factor(Dp), " (no omega at all: static only)")
+print("printed Eq. Incompressible det / (mu q^4) =", sp.factor(Dp), " (root a = (2-p)/(2+p): omega = 0 at p = 0, no Rayleigh wave)")
 assert sp.expand(Dp + (a - 1) * cubic) != 0
 
 # reduced compressible relation with the trivial factor w = omega^2/(c_T q)^2 divided out
