@@ -14,7 +14,7 @@
 
 use crate::delaunay::delaunay;
 use crate::mesh::{TetMesh, dot, norm, sub};
-use crate::quality::{SLIVER_DIHEDRAL_DEG, dihedral_angles};
+use crate::quality::{SLIVER_DIHEDRAL_DEG, min_dihedral_angle};
 use crate::{Error, Solid};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -186,11 +186,7 @@ pub fn mesh_solid_with(
         let mut w = vec![f64::INFINITY; pts.len()];
         let mut bad = Vec::new();
         for t in tets {
-            let d = dihedral_angles(t.map(|i| pts[i]))
-                .iter()
-                .copied()
-                .fold(f64::INFINITY, f64::min)
-                .to_degrees();
+            let d = min_dihedral_angle(t.map(|i| pts[i])).to_degrees();
             for &i in t {
                 w[i] = w[i].min(d);
             }
@@ -203,7 +199,28 @@ pub fn mesh_solid_with(
     let (mut w, mut bad) = worst(&pts, &tets);
     let slivers_before = bad.len();
     let mut rounds = 0;
-    for _ in 0..opts.sliver_rounds {
+    // Stochastic search with one triangulation per round: vertices of slivers get a random
+    // displacement from their base position; a displacement that made the worst angle around
+    // the vertex worse is dropped (and another tried) in the next round.
+    let mut base: Vec<Option<([f64; 3], f64)>> = vec![None; pts.len()];
+    for round in 0..=opts.sliver_rounds {
+        let mut dirty = false;
+        for i in ns..pts.len() {
+            if let Some((b, wb)) = base[i] {
+                if w[i] < wb {
+                    pts[i] = b;
+                    dirty = true;
+                }
+                base[i] = None;
+            }
+        }
+        if round == opts.sliver_rounds || bad.is_empty() {
+            if dirty {
+                (tets, peeled) = triangulate(&pts)?;
+                bad = worst(&pts, &tets).1;
+            }
+            break;
+        }
         let mut chosen: Vec<usize> = bad
             .iter()
             .flat_map(|t| t.iter().copied())
@@ -211,11 +228,10 @@ pub fn mesh_solid_with(
             .collect();
         chosen.sort_unstable();
         chosen.dedup();
-        if chosen.is_empty() {
+        if chosen.is_empty() && !dirty {
             break;
         }
         rounds += 1;
-        let old: Vec<[f64; 3]> = chosen.iter().map(|&i| pts[i]).collect();
         for &i in &chosen {
             for _ in 0..8 {
                 let d = [
@@ -229,25 +245,13 @@ pub fn mesh_solid_with(
                     pts[i][2] + 0.2 * h * d[2],
                 ];
                 if movable(solid, q) {
+                    base[i] = Some((pts[i], w[i]));
                     pts[i] = q;
                     break;
                 }
             }
         }
-        let (t2, p2) = triangulate(&pts)?;
-        let (w2, _) = worst(&pts, &t2);
-        let mut reverted = false;
-        for (k, &i) in chosen.iter().enumerate() {
-            if w2[i] < w[i] {
-                pts[i] = old[k];
-                reverted = true;
-            }
-        }
-        (tets, peeled) = if reverted {
-            triangulate(&pts)?
-        } else {
-            (t2, p2)
-        };
+        (tets, peeled) = triangulate(&pts)?;
         (w, bad) = worst(&pts, &tets);
     }
     let _ = bad;
@@ -277,9 +281,7 @@ fn peel_flat_boundary_tets(pts: &[[f64; 3]], tets: &mut Vec<[usize; 4]>, ns: usi
     let mut peeled = 0;
     let flat_on_boundary = |t: &[usize; 4]| {
         t.iter().all(|&i| i < ns)
-            && dihedral_angles(t.map(|i| pts[i]))
-                .iter()
-                .any(|d| d.to_degrees() < SLIVER_DIHEDRAL_DEG)
+            && min_dihedral_angle(t.map(|i| pts[i])).to_degrees() < SLIVER_DIHEDRAL_DEG
     };
     if !tets.iter().any(flat_on_boundary) {
         return 0;
@@ -317,11 +319,7 @@ fn peel_flat_boundary_tets(pts: &[[f64; 3]], tets: &mut Vec<[usize; 4]>, ns: usi
             if bnd.len() != 2 {
                 continue;
             }
-            let d = dihedral_angles(t.map(|i| pts[i]))
-                .iter()
-                .copied()
-                .fold(f64::INFINITY, f64::min)
-                .to_degrees();
+            let d = min_dihedral_angle(t.map(|i| pts[i])).to_degrees();
             if d >= SLIVER_DIHEDRAL_DEG {
                 continue;
             }

@@ -32,7 +32,9 @@ pub use delaunay::delaunay;
 pub use generate::{
     MAX_VERTICES, MeshOptions, MeshReport, ball, estimate_vertices, mesh_solid, mesh_solid_with,
 };
-pub use quality::{EdgeStats, Quality, SLIVER_DIHEDRAL_DEG, dihedral_angles, radius_ratio};
+pub use quality::{
+    EdgeStats, Quality, SLIVER_DIHEDRAL_DEG, dihedral_angles, min_dihedral_angle, radius_ratio,
+};
 
 use std::path::PathBuf;
 

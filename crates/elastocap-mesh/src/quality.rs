@@ -30,6 +30,26 @@ pub fn dihedral_angles(p: [[f64; 3]; 4]) -> [f64; 6] {
     })
 }
 
+/// The smallest dihedral angle of a tetrahedron in radians (one arccos instead of six).
+pub fn min_dihedral_angle(p: [[f64; 3]; 4]) -> f64 {
+    let n: Vec<[f64; 3]> = crate::mesh::FACES
+        .iter()
+        .map(|f| {
+            let c = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
+            let l = norm(c);
+            [c[0] / l, c[1] / l, c[2] / l]
+        })
+        .collect();
+    // The dihedral angle θ at the edge of faces k, l has cos θ = −n_k·n_l: smallest θ, largest cos.
+    let mut c_max = -1.0f64;
+    for k in 0..4 {
+        for l in k + 1..4 {
+            c_max = c_max.max(-dot(n[k], n[l]));
+        }
+    }
+    c_max.clamp(-1.0, 1.0).acos()
+}
+
 /// Radius ratio 3·r_in/R_circ: 1 for the regular tetrahedron, 0 for a flat one.
 pub fn radius_ratio(p: [[f64; 3]; 4]) -> f64 {
     let (a, b, c) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[3], p[0]));
@@ -217,6 +237,7 @@ mod tests {
         for k in 3..6 {
             assert!((d[k] - (1.0 / 3f64.sqrt()).acos()).abs() < 1e-14);
         }
+        assert!((min_dihedral_angle(p) - (1.0 / 3f64.sqrt()).acos()).abs() < 1e-14);
         // r_in = 1/(3+√3), R = √3/2: ratio 3·r_in/R = 2√3/(3+√3).
         let expect = 2.0 * 3f64.sqrt() / (3.0 + 3f64.sqrt());
         assert!((radius_ratio(p) - expect).abs() < 1e-14);
