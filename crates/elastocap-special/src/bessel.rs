@@ -25,6 +25,12 @@ const EPS: f64 = f64::EPSILON;
 const RESCALE_BITS: i64 = 500;
 const TINY: f64 = 1e-300;
 
+/// `2k + 1` in floating point (no u32 overflow for huge `l`).
+#[inline]
+fn odd(k: u32) -> f64 {
+    2.0 * f64::from(k) + 1.0
+}
+
 fn big_c(z: Complex64) -> f64 {
     z.re.abs().max(z.im.abs())
 }
@@ -194,7 +200,7 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
     if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
         let (mut a, mut b) = (j0, j1);
         for k in 1..l {
-            let nb = f64::from(2 * k + 1) * b / x - a;
+            let nb = odd(k) * b / x - a;
             a = b;
             b = nb;
         }
@@ -281,7 +287,7 @@ fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
     if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
         let (mut a, mut b) = (i0s, i1s);
         for k in 1..l {
-            let nb = a - f64::from(2 * k + 1) * b / x;
+            let nb = a - odd(k) * b / x;
             a = b;
             b = nb;
         }
@@ -312,7 +318,7 @@ fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, 
     // rounding errors independent; a shared 1/z acts like a perturbed z, amplified ~l times.
     let (mut a, mut b) = (j0, j1);
     for k in 1..=l {
-        let nb = cdiv(b * f64::from(2 * k + 1), z) - a;
+        let nb = cdiv(b * odd(k), z) - a;
         a = b;
         b = nb;
     }
@@ -324,13 +330,19 @@ fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, 
 fn series_c(l: u32, z: Complex64, modified: bool) -> Complex64 {
     let mut p = Complex64::new(1.0, 0.0);
     let mut e: i64 = 0;
+    let absz = z.norm();
     for k in 1..=l {
-        p = p * z / f64::from(2 * k + 1);
+        p = p * z / odd(k);
         let b = big_c(p);
         if !(1e-150..=1e150).contains(&b) {
             let ee = exponent(b);
             p = Complex64::new(ldexp(p.re, -ee), ldexp(p.im, -ee));
             e += ee;
+            // Every remaining factor |z|/(2k+1) is < 1 and the series sum is ≤ e^{1/2}:
+            // the result is below the smallest subnormal, so stop (huge l costs O(1) more).
+            if e < -1200 && absz < odd(k + 1) {
+                return Complex64::new(0.0, 0.0);
+            }
         }
     }
     let sign = if modified { 1.0 } else { -1.0 };
@@ -359,12 +371,16 @@ fn series_parts_r(l: u32, x: f64, sign: f64) -> (f64, i64) {
     let mut p = 1.0_f64;
     let mut e: i64 = 0;
     for k in 1..=l {
-        p = p * x / f64::from(2 * k + 1);
+        p = p * x / odd(k);
         let b = p.abs();
         if !(1e-150..=1e150).contains(&b) {
             let ee = exponent(b);
             p = ldexp(p, -ee);
             e += ee;
+            // Remaining factors are < 1 and the sum is ≤ e^{x²/(4l)} ≤ e: certain underflow.
+            if e < -1200 && x.abs() < odd(k + 1) {
+                return (0.0, e);
+            }
         }
     }
     let w = sign * 0.25 * x * x;
@@ -464,7 +480,7 @@ fn backward_c(l: u32, z: Complex64, r: Complex64) -> (Complex64, Complex64, i64)
     let scale_l = cur;
     for k in (1..=l).rev() {
         // f_{k−1} = (2k+1)/z f_k − f_{k+1}
-        let lo = cdiv(cur * f64::from(2 * k + 1), z) - hi;
+        let lo = cdiv(cur * odd(k), z) - hi;
         hi = cur;
         cur = lo;
         let b = big_c(cur);
@@ -490,7 +506,7 @@ fn backward_r(l: u32, x: f64, r: f64, sign: f64) -> (f64, f64, i64) {
     let mut e: i64 = 0;
     let thresh = f64::from_bits(((1023 + RESCALE_BITS) as u64) << 52);
     for k in (1..=l).rev() {
-        let lo = f64::from(2 * k + 1) * cur / x + sign * hi;
+        let lo = odd(k) * cur / x + sign * hi;
         hi = cur;
         cur = lo;
         if cur.abs() > thresh {

@@ -133,7 +133,8 @@ fn asinh_accurate(u: f64) -> f64 {
 ///
 /// For the expansions of Eq. (AEllipsoid) around λ = 1 (Eq. EllipsoidTaylor). Valid for
 /// `s0 < 1` (radius of convergence `1 − s0`); relative accuracy ~1e-14 per coefficient.
-/// Returns a vector of NaN for `s0 ≥ 1` or NaN (see [`try_asin_sqrt_ratio_taylor`]).
+/// Returns a vector of NaN for `s0 ≥ 1` or NaN (see [`try_asin_sqrt_ratio_taylor`]); `order`
+/// is capped at [`MAX_TAYLOR_ORDER`].
 ///
 /// ```
 /// use elastocap_special::asin_sqrt_ratio_taylor;
@@ -143,7 +144,8 @@ fn asinh_accurate(u: f64) -> f64 {
 /// for (a, b) in c.iter().zip(want) { assert!((a - b).abs() < 1e-16); }
 /// ```
 pub fn asin_sqrt_ratio_taylor(s0: f64, order: usize) -> Vec<f64> {
-    try_asin_sqrt_ratio_taylor(s0, order).unwrap_or_else(|_| vec![f64::NAN; order + 1])
+    try_asin_sqrt_ratio_taylor(s0, order)
+        .unwrap_or_else(|_| vec![f64::NAN; order.min(MAX_TAYLOR_ORDER) + 1])
 }
 
 /// Taylor coefficients of [`atanh_sqrt_ratio`] at `s0` (Eq. Fbend around λ = 1).
@@ -157,25 +159,60 @@ pub fn asin_sqrt_ratio_taylor(s0: f64, order: usize) -> Vec<f64> {
 /// for (a, b) in c.iter().zip(want) { assert!((a - b).abs() < 1e-16); }
 /// ```
 pub fn atanh_sqrt_ratio_taylor(s0: f64, order: usize) -> Vec<f64> {
-    try_atanh_sqrt_ratio_taylor(s0, order).unwrap_or_else(|_| vec![f64::NAN; order + 1])
+    try_atanh_sqrt_ratio_taylor(s0, order)
+        .unwrap_or_else(|_| vec![f64::NAN; order.min(MAX_TAYLOR_ORDER) + 1])
 }
 
-/// [`asin_sqrt_ratio_taylor`] with a typed error for `s0 ≥ 1` or NaN.
+/// Largest `order` accepted by the Taylor-coefficient functions.
+pub const MAX_TAYLOR_ORDER: usize = 100_000;
+
+/// [`asin_sqrt_ratio_taylor`] with a typed error for `s0 ≥ 1`, NaN, or `order > MAX_TAYLOR_ORDER`.
+///
+/// ```
+/// use elastocap_special::{try_asin_sqrt_ratio_taylor, Error};
+/// // at s0 = −1: f = arsinh(1) = ln(1+√2), f' = (1/√2 − f)/(−2)
+/// let c = try_asin_sqrt_ratio_taylor(-1.0, 1).unwrap();
+/// let f = 2f64.sqrt().ln_1p();
+/// assert!((c[0] - f).abs() < 1e-16 && (c[1] - (0.5f64.sqrt() - f) / -2.0).abs() < 1e-15);
+/// assert!(matches!(try_asin_sqrt_ratio_taylor(1.0, 2), Err(Error::InvalidParameter { .. })));
+/// ```
 pub fn try_asin_sqrt_ratio_taylor(s0: f64, order: usize) -> Result<Vec<f64>, Error> {
     check_s0(s0)?;
+    check_order(order)?;
     let f0 = asin_sqrt_ratio(s0);
     // 2s f' + f = (1−s)^{−1/2}
     let f1 = || ((1.0 - s0).sqrt().recip() - f0) / (2.0 * s0);
     Ok(taylor_2f1(0.5, 0.5, 1.5, s0, f0, f1, order))
 }
 
-/// [`atanh_sqrt_ratio_taylor`] with a typed error for `s0 ≥ 1` or NaN.
+/// [`atanh_sqrt_ratio_taylor`] with a typed error for `s0 ≥ 1`, NaN, or `order > MAX_TAYLOR_ORDER`.
+///
+/// ```
+/// use elastocap_special::try_atanh_sqrt_ratio_taylor;
+/// // at s0 = −1: g = arctan(1) = π/4, g' = (1/2 − g)/(−2)
+/// let c = try_atanh_sqrt_ratio_taylor(-1.0, 1).unwrap();
+/// let g = std::f64::consts::FRAC_PI_4;
+/// assert!((c[0] - g).abs() < 1e-16 && (c[1] - (0.5 - g) / -2.0).abs() < 1e-15);
+/// ```
 pub fn try_atanh_sqrt_ratio_taylor(s0: f64, order: usize) -> Result<Vec<f64>, Error> {
     check_s0(s0)?;
+    check_order(order)?;
     let f0 = atanh_sqrt_ratio(s0);
     // 2s g' + g = 1/(1−s)
     let f1 = || ((1.0 - s0).recip() - f0) / (2.0 * s0);
     Ok(taylor_2f1(0.5, 1.0, 1.5, s0, f0, f1, order))
+}
+
+fn check_order(order: usize) -> Result<(), Error> {
+    if order <= MAX_TAYLOR_ORDER {
+        Ok(())
+    } else {
+        Err(Error::InvalidParameter {
+            name: "order",
+            value: order as f64,
+            allowed: "order ≤ 100000",
+        })
+    }
 }
 
 fn check_s0(s0: f64) -> Result<(), Error> {

@@ -9,23 +9,28 @@
 //!   removable-singularity-safe pieces of Eq. (AEllipsoid) and Eq. (Fbend).
 //! * [`GaussLegendre`] quadrature and [`real_spherical_harmonic`].
 //!
-//! NaN in gives NaN out; no function panics on any argument.
+//! Everything is re-exported at the crate root; the modules document the numerical regimes
+//! ([`bessel`]: which method serves which `(l, z)`; [`hyp`]: `₀F₁` and its relation to `j_l`;
+//! [`ellipsoid`]: the analytic continuation to `s < 0` and the Taylor recurrences).
+//!
+//! NaN in gives NaN out; no function panics on any argument. Cost is `O(l + |z|)` for the
+//! Bessel functions, `O(n²)` for building a Gauss–Legendre rule.
 #![warn(missing_docs)]
 
-mod bessel;
-mod ellipsoid;
+pub mod bessel;
+pub mod ellipsoid;
 mod error;
-mod harmonics;
-mod hyp;
-mod quadrature;
+pub mod harmonics;
+pub mod hyp;
+pub mod quadrature;
 mod scale;
 
 pub use bessel::{
     spherical_in, spherical_in_scaled, spherical_jn, spherical_jn_ratio, spherical_jn_real,
 };
 pub use ellipsoid::{
-    asin_sqrt_ratio, asin_sqrt_ratio_taylor, atanh_sqrt_ratio, atanh_sqrt_ratio_taylor,
-    try_asin_sqrt_ratio_taylor, try_atanh_sqrt_ratio_taylor,
+    MAX_TAYLOR_ORDER, asin_sqrt_ratio, asin_sqrt_ratio_taylor, atanh_sqrt_ratio,
+    atanh_sqrt_ratio_taylor, try_asin_sqrt_ratio_taylor, try_atanh_sqrt_ratio_taylor,
 };
 pub use error::Error;
 pub use harmonics::real_spherical_harmonic;

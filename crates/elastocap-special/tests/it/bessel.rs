@@ -181,6 +181,13 @@ fn nan_in_nan_out_and_special_points() {
         spherical_jn(100_000, Complex64::new(1e-3, 1e-3)),
         Complex64::new(0.0, 0.0)
     );
+    // The largest order: no overflow of 2l+1, and the certain underflow is detected early.
+    assert_eq!(
+        spherical_jn(u32::MAX, Complex64::new(1.0, 1.0)),
+        Complex64::new(0.0, 0.0)
+    );
+    assert_eq!(spherical_jn_real(u32::MAX, 3.0), 0.0);
+    assert_eq!(spherical_in(u32::MAX, 3.0), 0.0);
     // Huge |z| (beyond the fraction's range): still finite and close to the asymptote.
     let x = 1e12;
     let v = spherical_jn_real(3, x);
