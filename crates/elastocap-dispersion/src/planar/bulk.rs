@@ -2,7 +2,9 @@
 
 use num_complex::Complex64;
 
-use super::{Tension, check_nonneg, check_positive, check_tol, rayleigh_xi, solve_e, static_p};
+use super::{
+    Tension, check_nonneg, check_positive, check_tol, rayleigh_xi, solve_e, static_p, w_derivs,
+};
 use crate::Error;
 
 /// Half-space with a wavenumber-dependent shear modulus, Eq. (DispersionBulkDispersion), in the units
@@ -81,6 +83,35 @@ impl BulkDispersion {
         } else {
             Complex64::new(0.0, (-w2).sqrt())
         })
+    }
+
+    /// Group velocity $d\tilde\omega/d\tilde q$ by implicit differentiation of the cubic, with
+    /// $\tilde\omega^2 = \tilde\mu\tilde q^2 W(p)$, $p = \operatorname{sgn}\gamma\,\tilde q/\tilde\mu$.
+    ///
+    /// ```
+    /// use elastocap_dispersion::planar::{BulkDispersion, Tension, rayleigh_xi};
+    /// // large q̃: ω̃ ≈ ξ√μ̃ q̃², so dω̃/dq̃ ≈ 2ξ√μ̃ q̃
+    /// let b = BulkDispersion { tension: Tension::Active, mu_gamma: 0.1, tol: 1e-15 };
+    /// let vg = b.group_velocity(1e5).unwrap().re;
+    /// assert!((vg / (2.0 * rayleigh_xi() * 0.1f64.sqrt() * 1e5) - 1.0).abs() < 1e-5);
+    /// ```
+    pub fn group_velocity(&self, q_gamma: f64) -> Result<Complex64, Error> {
+        let w2 = self.omega2(q_gamma)?;
+        let q = q_gamma;
+        let s = self.tension.sign();
+        let m = self.mu_gamma;
+        let mu = 1.0 + m * q * q;
+        let p = s * q / mu;
+        let (e, _) = solve_e(p, self.tol)?;
+        let (w, w_p, _) = w_derivs(e, p);
+        let p_q = s * (1.0 - m * q * q) / (mu * mu);
+        let d = (2.0 * mu * q + 2.0 * m * q * q * q) * w + mu * q * q * w_p * p_q;
+        let omega = if w2 >= 0.0 {
+            Complex64::new(w2.sqrt(), 0.0)
+        } else {
+            Complex64::new(0.0, (-w2).sqrt())
+        };
+        Ok(Complex64::new(d, 0.0) / (2.0 * omega))
     }
 
     /// The exact two-term large-q̃ asymptote $\xi^2\tilde\mu_\gamma\tilde q^4 + c_1\operatorname{sgn}\gamma\,\tilde q^3$.

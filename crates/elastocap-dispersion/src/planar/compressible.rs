@@ -123,3 +123,39 @@ impl Compressible {
         })
     }
 }
+
+impl Compressible {
+    /// Group velocity $d\tilde\omega/d\tilde q$ by implicit differentiation of $R(W; p) = 0$:
+    /// $dW/dp = -R_p/R_W$, $d\tilde\omega^2/d\tilde q = 2\tilde q W + \tilde q^2 W_p\,p_{\tilde q}$.
+    /// Imaginary when unstable, infinite where $\tilde\omega = 0$.
+    ///
+    /// ```
+    /// use elastocap_dispersion::planar::{Compressible, Tension};
+    /// // nearly incompressible: close to the incompressible group velocity (mpmath 0.59164949393327)
+    /// let c = Compressible { tension: Tension::Active, kappa_gamma: 0.1, m: 1e9, tol: 1e-15 };
+    /// assert!((c.group_velocity(1.0).unwrap().re - 0.591_649_493_933_270_6).abs() < 1e-8);
+    /// ```
+    pub fn group_velocity(&self, q_gamma: f64) -> Result<Complex64, Error> {
+        let w2 = self.omega2(q_gamma)?;
+        let q = q_gamma;
+        let w = w2 / (q * q);
+        let m = self.m;
+        let p = self.tension.sign() * q + self.kappa_gamma * q.powi(3);
+        let a = (1.0 - w).max(0.0).sqrt();
+        let sl = (1.0 - w / m).sqrt();
+        let (da, dsl) = (-0.5 / a, -0.5 / (m * sl));
+        let den = 1.0 + a * sl;
+        let num = 4.0 * (1.0 + (1.0 - w) / m);
+        let r_w = 1.0 + (-4.0 / m * den - num * (da * sl + a * dsl)) / (den * den) - p * dsl;
+        let r_p = -sl;
+        let w_p = -r_p / r_w;
+        let p_q = self.tension.sign() + 3.0 * self.kappa_gamma * q * q;
+        let d = 2.0 * q * w + q * q * w_p * p_q;
+        let omega = if w2 >= 0.0 {
+            Complex64::new(w2.sqrt(), 0.0)
+        } else {
+            Complex64::new(0.0, (-w2).sqrt())
+        };
+        Ok(Complex64::new(d, 0.0) / (2.0 * omega))
+    }
+}

@@ -202,3 +202,53 @@ fn bulk_passive_leaky_window() {
         other => panic!("{other:?}"),
     }
 }
+
+/// Five-point central difference (test-only; O(h⁴) truncation, O(ε/h) rounding).
+fn d5(f: impl Fn(f64) -> f64, x: f64, h: f64) -> f64 {
+    (f(x - 2.0 * h) - 8.0 * f(x - h) + 8.0 * f(x + h) - f(x + 2.0 * h)) / (12.0 * h)
+}
+
+#[test]
+fn compressible_and_bulk_group_velocity_match_five_point_derivative() {
+    // h = 1e-3: truncation ~h⁴ ~ 1e-12, rounding ~1e-16/h ~ 1e-13
+    const TOL: f64 = 1e-9;
+    for &(k, q, m) in &[
+        (0.1, 1.0, 3.0),
+        (0.045, 2.2, 50.0),
+        (0.01, 1.2, 10.0),
+        (0.01, 2.5, 10.0),
+    ] {
+        let c = Compressible {
+            tension: Tension::Active,
+            kappa_gamma: k,
+            m,
+            tol: 1e-16,
+        };
+        let d = d5(|x| c.omega2(x).unwrap(), q, 1e-3);
+        let w = c.omega(q).unwrap();
+        let vg = c.group_velocity(q).unwrap();
+        assert!(
+            (vg * 2.0 * w - d).norm() < TOL * (1.0 + d.abs()),
+            "κ={k} q={q} m={m}: {vg} vs {}",
+            d
+        );
+    }
+    for &(mu_g, q, tension) in &[
+        (0.1, 1.0, Tension::Active),
+        (0.05, 6.0, Tension::Active),
+        (0.3, 2.0, Tension::Passive),
+    ] {
+        let b = BulkDispersion {
+            tension,
+            mu_gamma: mu_g,
+            tol: 1e-16,
+        };
+        let d = d5(|x| b.omega2(x).unwrap(), q, 1e-3);
+        let vg = b.group_velocity(q).unwrap();
+        let w = b.omega(q).unwrap();
+        assert!(
+            (vg * 2.0 * w - d).norm() < TOL * (1.0 + d.abs()),
+            "μ̃={mu_g} q={q}: {vg} vs {d}"
+        );
+    }
+}
