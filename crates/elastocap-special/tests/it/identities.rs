@@ -92,3 +92,23 @@ proptest! {
         prop_assert!((got - want).abs() <= 1e-13 * got.abs().max(1e-300), "l={} x={} {} {}", l, x, got, want);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    /// An independent implementation, complex-bessel (pure-Rust AMOS 644), agrees:
+    /// j_l(z) = √(π/(2z)) J_{l+1/2}(z). AMOS itself is good to ~1e-12 here (see the bench), so
+    /// 1e-11 tests agreement without claiming AMOS' accuracy for ours. Off-axis points
+    /// (|arg z| mod π ≥ 0.05) keep clear of the real zeros.
+    #[test]
+    fn agrees_with_complex_bessel(l in 0u32..200, r in 0.01f64..500.0, a in 0.05f64..(std::f64::consts::PI - 0.05)) {
+        let z = Complex64::from_polar(r, a);
+        prop_assume!(z.im.abs() < 300.0);
+        let ours = spherical_jn(l, z);
+        prop_assume!(ours.norm() > 1e-290 && ours.norm() < 1e290);
+        let j = complex_bessel::besselj(f64::from(l) + 0.5, z);
+        prop_assume!(j.is_ok());
+        let amos = (Complex64::new(std::f64::consts::FRAC_PI_2, 0.0) / z).sqrt() * j.unwrap();
+        prop_assert!((ours - amos).norm() <= 1e-11 * ours.norm(), "l={} z={} {} {}", l, z, ours, amos);
+    }
+}
