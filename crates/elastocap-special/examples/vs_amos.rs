@@ -74,6 +74,38 @@ fn main() {
             want,
         });
     }
+    // Robustness over every reference point, including true under/overflow: a failure is an
+    // error or non-finite result where the true value is finite in f64, or a result that is not
+    // (nearly) zero where the true value underflows.
+    let (mut fail_ours, mut fail_amos, mut total) = (0usize, 0usize, 0usize);
+    for e in data["jn"].as_array().unwrap() {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let z = Complex64::new(parse(&e["re"]), parse(&e["im"]));
+        let want = Complex64::new(parse(&e["j_re"]), parse(&e["j_im"]));
+        let finite = want.norm().is_finite();
+        let bad = |v: Option<Complex64>| match v {
+            None => finite,
+            Some(v) if !(v.re.is_finite() && v.im.is_finite()) => finite,
+            Some(v) if want.norm() < 1e-320 => v.norm() > 1e-300,
+            Some(_) => false,
+        };
+        total += 1;
+        fail_ours += usize::from(bad(Some(spherical_jn(l, z))));
+        fail_amos += usize::from(bad(amos_jn(l, z)));
+    }
+    for (method, fails) in [
+        ("spherical_jn (ours)", fail_ours),
+        ("complex-bessel 0.5 √(π/2z)·J_{l+1/2}", fail_amos),
+    ] {
+        println!(
+            "{}",
+            serde_json::json!({
+                "method": method, "knob": "points", "knob_value": total as f64,
+                "error": fails as f64, "error_kind": "inputs with error/inf/NaN where the true j_l is finite, or non-zero where it underflows",
+                "seconds": f64::NAN, "note": "all reference points incl. |Im z| = 700 and deep underflow",
+            })
+        );
+    }
     let reps = if quick { 1 } else { 5 };
     for reg in [
         "small |z|² ≤ l+3/2 (series)",

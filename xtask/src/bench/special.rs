@@ -435,7 +435,11 @@ fn amos_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     for line in String::from_utf8_lossy(&out.stdout).lines() {
         let v: Value = serde_json::from_str(line)?;
         let method = v["method"].as_str().unwrap_or("");
-        if !method.starts_with("complex-bessel") {
+        let robustness = v["note"]
+            .as_str()
+            .unwrap_or("")
+            .starts_with("all reference points");
+        if !method.starts_with("complex-bessel") && !robustness {
             continue;
         }
         rows.push(row(
