@@ -202,6 +202,36 @@ def stress_match_sign():
     return str(sp.factor(dP / psi))
 
 
+def compressible_threshold():
+    """Beyond the paper: the compressible droplet's boundary determinant (columns: longitudinal
+    potential j_l(w r/sqrt(m)), transverse j_l(w r); rows: sigma_rr = -Gamma (l-1)(l+2) u_r,
+    sigma_rtheta = 0) in the 0F1 form, expanded at x = w^2 -> 0: the x^0 term vanishes
+    identically (trivial factor), the x^1 term is linear in Gamma and gives Gamma_c(l, m)."""
+    l, G, x, m = sp.symbols("l Gamma x m")
+
+    def F(b, z, N=3):
+        return sum((-z / 4) ** k / (sp.factorial(k) * sp.rf(b, k)) for k in range(N))
+
+    L2, Lr = l * (l + 1), (l - 1) * (l + 2)
+    h2, k2 = x / m, x
+    Fa = F(l + sp.Rational(3, 2), h2)
+    Fb = F(l + sp.Rational(5, 2), h2) * h2 / (2 * l + 3)
+    Ga = F(l + sp.Rational(3, 2), k2)
+    Gb = F(l + sp.Rational(5, 2), k2) * k2 / (2 * l + 3)
+    fp, gp = l * Fa - Fb, l * Ga - Gb
+    a11 = -x * Fa - 4 * fp + 2 * L2 * Fa + G * Lr * fp
+    a12 = 2 * L2 * (gp - Ga) + G * Lr * L2 * Ga
+    a21 = 2 * (fp - Fa)
+    a22 = (2 * (l * l - 1) - k2) * Ga + 2 * Gb
+    det = sp.expand(a11 * a22 - a12 * a21)
+    assert sp.simplify(det.subs(x, 0)) == 0
+    c1 = sp.diff(det, x).subs(x, 0)
+    Gc = sp.factor(sp.solve(c1, G)[0])
+    inc = -2 * (2 * l**2 + 4 * l + 3) / (l * (l + 2) * (2 * l + 1))
+    assert sp.simplify(sp.limit(Gc, m, sp.oo) - inc) == 0
+    return str(Gc), str(sp.factor(Gc.subs(l, 2))), str(Gc.subs({l: 2, m: sp.Rational(7, 2)}))
+
+
 def main():
     Gc, b, mono, lsym = closed_forms()
     sign = stress_match_sign()
@@ -242,6 +272,17 @@ def main():
         "sato_usami_at_cL_over_cT_100_200_400": [fmt(v) for v in seq],
         "printed_equation_gamma0": fmt(mp.sqrt(roots_omega2(2, mp.mpf(0), 1)[0])),
     }
+    # compressible free sphere (Gamma = 0) at c_L^2/c_T^2 = 3.5 (nu = 0.3) and 10: the lowest
+    # Sato-Usami roots (guesses from a scan of the determinant on a 0.05 grid in w)
+    comp = []
+    for l, m, guess in [(2, "3.5", 2.646), (3, "3.5", 3.937), (2, "10", 2.661), (4, "10", 5.133)]:
+        ratio = mp.sqrt(mp.mpf(m))
+        r = mp.findroot(lambda w: sato_usami(l, w, ratio), guess)
+        comp.append({"l": l, "m": m, "omega_R": fmt(r)})
+        print("compressible l=%d m=%s: %s" % (l, m, mp.nstr(r, 15)), file=sys.stderr)
+    out["compressible_free_sphere"] = comp
+    gcm, gcm2, gcm2m = compressible_threshold()
+    out["compressible_threshold"] = {"gamma_c_l_m": gcm, "l2": gcm2, "l2_m3.5": gcm2m}
     print(json.dumps(out, indent=1))
 
 

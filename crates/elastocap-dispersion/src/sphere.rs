@@ -46,14 +46,24 @@
 //! $l = 2$ for $\tilde\kappa_R \ge b_2 = 3/56$). For $\tilde\kappa_R \to 0$:
 //! $l \approx \tilde\kappa_R^{-1/3}$, $\tilde\gamma_{R,c} \approx -3\tilde\kappa_R^{1/3}$, the
 //! half-space threshold $\tilde\kappa_\gamma^* = 1/27$ (Fig. 2d).
+//!
+//! # Beyond the paper
+//! The compressible droplet (finite bulk modulus, longitudinal and transverse potentials):
+//! [`compressible_relation`], [`compressible_critical_tension`] (closed form) and
+//! [`compressible_mode`]; it reduces to Eq. (DispersionSphere) as $B/\mu \to \infty$ at rate
+//! $\mu/B$.
 
 use num_complex::Complex64;
 
 use crate::Error;
 
+mod compressible;
 mod eval;
 mod roots;
 
+pub use compressible::{
+    MAX_L_COMPRESSIBLE, compressible_critical_tension, compressible_mode, compressible_relation,
+};
 pub use eval::Form;
 use eval::{Consts, critical_tension_unchecked, d_hat, h_s1, k0, tension_of};
 use roots::{Tol, brent, edges};

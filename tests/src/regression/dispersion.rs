@@ -108,6 +108,14 @@ fn sphere_checks() -> Vec<(&'static str, CheckFn)> {
         ("sphere.omega2.l2_active", || {
             sphere::omega(2, -1.2, 0.0).map(|w| -w.im * w.im).map_err(s)
         }),
+        ("sphere.compressible.threshold.l2_m3.5", || {
+            sphere::compressible_critical_tension(2, 3.5 - 4.0 / 3.0).map_err(s)
+        }),
+        ("sphere.compressible.free.l2_m3.5", || {
+            sphere::compressible_mode(2, 0.0, 3.5 - 4.0 / 3.0, &sphere::SolveOptions::default())
+                .map(|m| m.omega.re)
+                .map_err(s)
+        }),
         ("sphere.omega2.l1000_active", || {
             sphere::omega(1000, -0.003, 0.0)
                 .map(|w| -w.im * w.im)

@@ -182,7 +182,51 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         }
     }
 
-    // 3. the Fig. 2b and 2c jobs
+    // 3. the compressible droplet (beyond the paper) against the Sato–Usami roots
+    let v: serde_json::Value = serde_json::from_str(REFERENCE)?;
+    let comp: Vec<(u32, f64, f64)> = v["compressible_free_sphere"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .map(|e| {
+                    let p = |k: &str| {
+                        e[k].as_str()
+                            .and_then(|s| s.parse().ok())
+                            .unwrap_or(f64::NAN)
+                    };
+                    (e["l"].as_u64().unwrap_or(2) as u32, p("m"), p("omega_R"))
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    for &tol in &[1e-4, 1e-8, 1e-12] {
+        let o = SolveOptions {
+            tol,
+            ..SolveOptions::default()
+        };
+        let solve = |&(l, m, _): &(u32, f64, f64)| {
+            sphere::compressible_mode(l, 0.0, m - 4.0 / 3.0, &o)
+                .map(|r| r.omega.re)
+                .unwrap_or(f64::NAN)
+        };
+        let err = comp
+            .iter()
+            .map(|c| (solve(c) - c.2).abs() / c.2)
+            .fold(0.0, f64::max);
+        let t = time_per_call(budget, || comp.iter().map(solve).sum::<f64>())
+            / comp.len().max(1) as f64;
+        rows.push(row(
+            "compressible sphere s = 1 root (march + Brent)",
+            "tol",
+            tol,
+            err,
+            "max rel. error of ω̃_R vs Sato–Usami (mpmath)",
+            t,
+            &format!("{} free-sphere roots, c_L²/c_T² = 3.5, 10", comp.len()),
+        ));
+    }
+
+    // 4. the Fig. 2b and 2c jobs
     let brute = fig2b_brute();
     let sel = fig2b_selected();
     let dis = brute

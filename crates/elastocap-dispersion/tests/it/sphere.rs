@@ -359,6 +359,13 @@ fn large_l_limit_is_the_planar_half_space_at_rate_one_over_l() {
     // error falls like 1/l (curvature corrections), shown by the error ratio on doubling l.
     for &(q, kap) in &[(1.0, 0.1), (3.0, 1.0 / 27.0 * 1.5), (3.0, 0.02), (0.5, 0.0)] {
         let want = planar_omega2(q, kap);
+        // the planar module agrees with this independent bisection
+        let p = elastocap_dispersion::planar::omega(q, kap).unwrap();
+        let p2 = (p * p).re;
+        assert!(
+            (p2 - want).abs() < 1e-12 * (1.0 + want.abs()),
+            "planar::omega {p2} vs {want}"
+        );
         let mut errs = Vec::new();
         for l in [125u32, 250, 500, 1000] {
             let (g, k) = planar_scaling(l, q, kap).unwrap();
@@ -549,4 +556,111 @@ fn bad_input_is_a_typed_error_naming_the_parameter() {
     assert_eq!(name(d.effective_tension(2).unwrap_err()), "c0_r");
     assert_eq!(name(planar_scaling(10, -1.0, 0.1).unwrap_err()), "q_gamma");
     assert_eq!(name(mode_boundary(1).unwrap_err()), "l");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Beyond the paper: the compressible droplet
+// ---------------------------------------------------------------------------------------------
+
+use elastocap_dispersion::sphere::{
+    compressible_critical_tension, compressible_mode, compressible_relation,
+};
+
+#[test]
+fn compressible_free_sphere_matches_sato_usami() {
+    // Γ = 0 at c_L²/c_T² = m: the lowest root of the Sato–Usami (1962) determinant (mpmath).
+    let r = reference();
+    let set = r["compressible_free_sphere"].as_array().unwrap();
+    assert!(set.len() >= 4);
+    for e in set {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let m = num(&e["m"]);
+        let want = num(&e["omega_R"]);
+        let md = compressible_mode(l, 0.0, m - 4.0 / 3.0, &SolveOptions::default()).unwrap();
+        assert!(
+            (md.omega.re - want).abs() < 1e-11 * want,
+            "l={l} m={m}: {} vs {want}",
+            md.omega.re
+        );
+    }
+}
+
+#[test]
+fn compressible_tends_to_incompressible_as_bulk_modulus_grows() {
+    // Eq. DispersionSphere is the B → ∞ limit; the difference falls like μ/B (one decade per decade).
+    for &(l, g) in &[(2u32, 0.0), (3, -0.4), (2, -1.2), (5, 1.0), (8, -0.5)] {
+        let inc = mode_for_tension(l, 1, g, &SolveOptions::default())
+            .unwrap()
+            .omega2;
+        let errs: Vec<f64> = [1e2, 1e3, 1e4, 1e5]
+            .iter()
+            .map(|&b| {
+                let c = compressible_mode(l, g, b, &SolveOptions::default()).unwrap();
+                (c.omega2 - inc).abs() / inc.abs()
+            })
+            .collect();
+        assert!(errs[3] < 1e-3, "l={l} Γ={g}: {errs:?}");
+        for w in errs.windows(2) {
+            let rate = w[0] / w[1];
+            assert!((rate - 10.0).abs() < 1.5, "l={l} Γ={g}: {errs:?}");
+        }
+    }
+    // and the relations themselves: C(x) → D(x)/(2l+3)
+    for &(l, g, x) in &[(2u32, 0.3, 5.0), (4, -0.7, -3.0), (6, 2.0, 40.0)] {
+        let d = reduced_relation(l, x, g).unwrap() / f64::from(2 * l + 3);
+        let c = compressible_relation(l, x, g, 1e10).unwrap();
+        assert!((c - d).abs() < 1e-8 * d.abs(), "l={l}: {c} vs {d}");
+    }
+}
+
+#[test]
+fn compressible_threshold_closed_form_and_trivial_factor_removed() {
+    for &b in &[0.0, 0.5, 2.0, 30.0] {
+        for l in [2u32, 3, 7, 40] {
+            let gc = compressible_critical_tension(l, b).unwrap();
+            // the relation vanishes at ω = 0 exactly at Γ_c, relative to its Γ-slope
+            let d0 = compressible_relation(l, 0.0, gc, b).unwrap();
+            let slope = compressible_relation(l, 0.0, gc + 1.0, b).unwrap() - d0;
+            assert!(
+                d0.abs() < 1e-13 * slope.abs(),
+                "l={l} B={b}: {d0} vs {slope}"
+            );
+            // no cancellation near x = 0: continuous to full precision
+            let dp = compressible_relation(l, 1e-12, gc + 0.1, b).unwrap();
+            let dm = compressible_relation(l, -1e-12, gc + 0.1, b).unwrap();
+            let dz = compressible_relation(l, 0.0, gc + 0.1, b).unwrap();
+            assert!((dp - dz).abs() < 1e-10 * dz.abs() && (dm - dz).abs() < 1e-10 * dz.abs());
+            // stability flips there
+            for (f, stable) in [(1.0 - 1e-7, true), (1.0 + 1e-7, false)] {
+                let m = compressible_mode(l, gc * f, b, &SolveOptions::default()).unwrap();
+                assert_eq!(m.omega2 > 0.0, stable, "l={l} B={b} f={f}: {}", m.omega2);
+            }
+        }
+        // more compressible → (for l = 2) the threshold needs less activity than incompressible
+        let gi = critical_tension(2).unwrap();
+        assert!(compressible_critical_tension(2, b).unwrap() > gi);
+    }
+}
+
+#[test]
+fn compressible_bad_input() {
+    let name = |e: Error| match e {
+        Error::InvalidParameter { name, .. } => name,
+        other => panic!("unexpected {other:?}"),
+    };
+    let o = SolveOptions::default();
+    assert_eq!(
+        name(compressible_mode(2, 0.0, -1.0, &o).unwrap_err()),
+        "bulk_r"
+    );
+    assert_eq!(
+        name(compressible_mode(2, 0.0, f64::NAN, &o).unwrap_err()),
+        "bulk_r"
+    );
+    assert_eq!(name(compressible_mode(1, 0.0, 1.0, &o).unwrap_err()), "l");
+    assert_eq!(name(compressible_mode(201, 0.0, 1.0, &o).unwrap_err()), "l");
+    assert_eq!(
+        name(compressible_relation(2, f64::NAN, 0.0, 1.0).unwrap_err()),
+        "omega2"
+    );
 }
