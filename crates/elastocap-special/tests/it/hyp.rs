@@ -53,6 +53,38 @@ fn hyp0f1_reproduces_spherical_bessel() {
                 (via - direct).abs() <= 1e-13 * direct.abs().max(1e-3),
                 "l={l} w={w}: {via} vs {direct}"
             );
+            // j_{l+1}/j_l = ω/(2l+3) · ₀F₁(; l+5/2; −ω²/4)/₀F₁(; l+3/2; −ω²/4)
+            let lf = f64::from(l);
+            let ratio = w / (2.0 * lf + 3.0) * hyp0f1(lf + 2.5, -w * w / 4.0)
+                / hyp0f1(lf + 1.5, -w * w / 4.0);
+            let want =
+                elastocap_special::spherical_jn_ratio(l, elastocap_special::Complex64::new(w, 0.0))
+                    .re;
+            assert!(
+                (ratio - want).abs() <= 1e-12 * want.abs().max(1.0),
+                "ratio l={l} w={w}: {ratio} vs {want}"
+            );
+        }
+    }
+}
+
+/// Unstable modes ω = iσ (ω² < 0) in real arithmetic:
+/// `σ^l/(2l+1)!! · ₀F₁(; l+3/2; σ²/4) = i_l(σ) = (−i)^l j_l(iσ)`.
+#[test]
+fn hyp0f1_positive_argument_is_modified_bessel() {
+    for l in [0u32, 1, 3, 10, 40] {
+        for &s in &[0.5, 4.0, 25.0, 120.0] {
+            let mut pref = 1.0;
+            for k in 1..=l {
+                pref *= s / f64::from(2 * k + 1);
+            }
+            let via = pref * hyp0f1(f64::from(l) + 1.5, s * s / 4.0);
+            let direct = elastocap_special::spherical_in(l, s);
+            // Positive series and a stable recurrence: both ≲ 1e-14; l products in `pref`.
+            assert!(
+                (via - direct).abs() <= 1e-13 * direct,
+                "l={l} σ={s}: {via} vs {direct}"
+            );
         }
     }
 }
