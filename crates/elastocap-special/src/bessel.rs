@@ -7,7 +7,7 @@
 //! |---|---|---|
 //! | `|z|² ≤ l + 3/2` | power series `j_l(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)` | terms shrink at once; cancellation costs at most a factor `e^{1/2}` |
 //! | `l ≤ 1` otherwise | closed forms `sin z/z`, `(sin z/z − cos z)/z` | `|z| > 1.2`, so no cancellation beyond a factor ~3 |
-//! | `(l+1)² ≤ |z|/2` | forward recurrence from `j_0`, `j_1` | both solutions grow alike; error gain ≲ `e^{l²/|z|}` ≤ 1.7 |
+//! | `(l+1)² ≤ 2|z|` | forward recurrence from `j_0`, `j_1` | error gain ≲ `e^{l²/|z|}` ≤ e² (measured) |
 //! | otherwise | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows |
 //!
 //! Large `|Im z|`: `|j_l(z)| ~ e^{|Im z|}/(2|z|)`, so `sin z`, `cos z` are evaluated scaled by
@@ -24,6 +24,10 @@ const EPS: f64 = f64::EPSILON;
 /// Rescale the recurrences when a component exceeds 2^RESCALE_BITS.
 const RESCALE_BITS: i64 = 500;
 const TINY: f64 = 1e-300;
+/// Forward recurrence is used while `(l+1)² ≤ FORWARD_GAIN·|z|`: its rounding errors grow like
+/// `e^{l²/|z|}` (measured: 2e-16 at l²/|z| = 1, 1.5e-15 at 4, 2e-13 at 9 on z = 100i), so 2
+/// keeps the gain below e² ≈ 7.
+const FORWARD_GAIN: f64 = 2.0;
 
 /// `2k + 1` in floating point (no u32 overflow for huge `l`).
 #[inline]
@@ -104,7 +108,7 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         _ => {}
     }
     let absz = r2.sqrt();
-    if (lf + 1.0) * (lf + 1.0) <= 0.5 * absz {
+    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz {
         let (jl, _) = forward_c(l, z, j0s, j1s);
         return mul_exp2_c(jl, ay, 0);
     }
@@ -144,7 +148,7 @@ pub fn spherical_jn_ratio(l: u32, z: Complex64) -> Complex64 {
     }
     let lf = f64::from(l);
     let absz = z.norm();
-    if (lf + 2.0) * (lf + 2.0) <= 0.5 * absz {
+    if (lf + 2.0) * (lf + 2.0) <= FORWARD_GAIN * absz {
         // Huge |z|: the fraction would need ~|z| terms; forward recurrence is stable here.
         let (j0s, j1s) = j01_scaled(z);
         if l == 0 {
@@ -197,7 +201,7 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
     // Forward recurrence only deep in the oscillatory region: its error is absolute relative
     // to the envelope, so near zeros of j_l the backward route (error in the overall scale
     // only) is more accurate; measured 2e-12 vs 2e-15 at l = 517, x = 569.6.
-    if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
+    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x {
         let (mut a, mut b) = (j0, j1);
         for k in 1..l {
             let nb = odd(k) * b / x - a;
@@ -284,7 +288,7 @@ fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
     if l == 1 {
         return (i1s, 0);
     }
-    if (lf + 1.0) * (lf + 1.0) <= 0.5 * x {
+    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x {
         let (mut a, mut b) = (i0s, i1s);
         for k in 1..l {
             let nb = a - odd(k) * b / x;
