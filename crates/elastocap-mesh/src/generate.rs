@@ -14,7 +14,7 @@
 
 use crate::delaunay::delaunay;
 use crate::mesh::{TetMesh, dot, norm, sub};
-use crate::quality::{SLIVER_DIHEDRAL_DEG, min_dihedral_angle};
+use crate::quality::{SLIVER_DIHEDRAL_DEG, dihedral_extremes, min_dihedral_angle};
 use crate::{Error, Solid};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -42,6 +42,10 @@ pub struct MeshOptions {
     pub sliver_rounds: usize,
     /// Refuse meshes estimated to need more vertices than this.
     pub max_vertices: usize,
+    /// Sliver removal perturbs vertices of cells with a smaller dihedral angle (degrees).
+    pub target_min_dihedral_deg: f64,
+    /// ... or with a larger dihedral angle (degrees).
+    pub target_max_dihedral_deg: f64,
 }
 
 impl Default for MeshOptions {
@@ -51,6 +55,8 @@ impl Default for MeshOptions {
             smoothing_sweeps: 6,
             sliver_rounds: 12,
             max_vertices: MAX_VERTICES,
+            target_min_dihedral_deg: 15.0,
+            target_max_dihedral_deg: 155.0,
         }
     }
 }
@@ -62,10 +68,12 @@ pub struct MeshReport {
     pub boundary_vertices: usize,
     /// Interior vertices.
     pub interior_vertices: usize,
-    /// Slivers (dihedral angle below [`SLIVER_DIHEDRAL_DEG`]) before sliver removal.
+    /// Cells outside the dihedral-angle targets of [`MeshOptions`] before sliver removal.
     pub slivers_before: usize,
-    /// Slivers left.
+    /// Slivers (a dihedral angle below [`SLIVER_DIHEDRAL_DEG`]) left.
     pub slivers_after: usize,
+    /// Cells still outside the dihedral-angle targets.
+    pub off_target_after: usize,
     /// Sliver-removal rounds run.
     pub sliver_rounds: usize,
     /// Flat tetrahedra peeled off the boundary.
@@ -185,64 +193,88 @@ pub fn mesh_solid_with(
     let worst = |pts: &[[f64; 3]], tets: &[[usize; 4]]| {
         let mut w = vec![f64::INFINITY; pts.len()];
         let mut bad = Vec::new();
+        let mut slivers = 0;
         for t in tets {
-            let d = min_dihedral_angle(t.map(|i| pts[i])).to_degrees();
+            let (lo, hi) = dihedral_extremes(t.map(|i| pts[i]));
+            let d = (lo.to_degrees() / opts.target_min_dihedral_deg)
+                .min((180.0 - hi.to_degrees()) / (180.0 - opts.target_max_dihedral_deg));
             for &i in t {
                 w[i] = w[i].min(d);
             }
-            if d < SLIVER_DIHEDRAL_DEG {
+            if d < 1.0 {
                 bad.push(*t);
             }
+            if lo.to_degrees() < SLIVER_DIHEDRAL_DEG {
+                slivers += 1;
+            }
         }
-        (w, bad)
+        let score = w.iter().copied().fold(f64::INFINITY, f64::min);
+        (w, bad, (slivers, score))
     };
-    let (mut w, mut bad) = worst(&pts, &tets);
+    // Better configuration: fewer slivers, then a better worst cell.
+    let better = |a: (usize, f64), b: (usize, f64)| a.0 < b.0 || (a.0 == b.0 && a.1 > b.1);
+    let (mut w, mut bad, mut key) = worst(&pts, &tets);
     let slivers_before = bad.len();
+    let mut best = (pts.clone(), tets.clone(), peeled, key, bad.len());
     let mut rounds = 0;
-    // Stochastic search with one triangulation per round: vertices of slivers get a random
-    // displacement from their base position; a displacement that made the worst angle around
-    // the vertex worse is dropped (and another tried) in the next round.
+    // Stochastic search with one triangulation per round: one interior vertex of each cell
+    // outside the targets gets a random displacement from its base position; a displacement
+    // that made the worst cell around the vertex worse is dropped (and another tried) next
+    // round. The best configuration seen is kept, since moves also change cells around.
     let mut base: Vec<Option<([f64; 3], f64)>> = vec![None; pts.len()];
-    for round in 0..=opts.sliver_rounds {
-        let mut dirty = false;
+    for _ in 0..opts.sliver_rounds {
         for i in ns..pts.len() {
             if let Some((b, wb)) = base[i] {
                 if w[i] < wb {
                     pts[i] = b;
-                    dirty = true;
                 }
                 base[i] = None;
             }
         }
-        if round == opts.sliver_rounds || bad.is_empty() {
-            if dirty {
-                (tets, peeled) = triangulate(&pts)?;
-                bad = worst(&pts, &tets).1;
-            }
-            break;
-        }
-        let mut chosen: Vec<usize> = bad
+        // (vertex, unit normal of the opposite face pointing at it)
+        let mut chosen: Vec<(usize, [f64; 3])> = bad
             .iter()
-            .flat_map(|t| t.iter().copied())
-            .filter(|&i| i >= ns)
+            .filter_map(|t| {
+                let inner: Vec<usize> = (0..4).filter(|&k| t[k] >= ns).collect();
+                if inner.is_empty() {
+                    return None;
+                }
+                let k = inner[rng.random_range(0..inner.len())];
+                let f = crate::mesh::FACES[k].map(|j| pts[t[j]]);
+                let n = crate::mesh::cross(sub(f[1], f[0]), sub(f[2], f[0]));
+                let l = norm(n);
+                // Outward normal of face k points away from vertex k: flip it.
+                Some((t[k], [-n[0] / l, -n[1] / l, -n[2] / l]))
+            })
             .collect();
-        chosen.sort_unstable();
-        chosen.dedup();
-        if chosen.is_empty() && !dirty {
+        chosen.sort_unstable_by_key(|c| c.0);
+        chosen.dedup_by_key(|c| c.0);
+        if chosen.is_empty() {
             break;
         }
         rounds += 1;
-        for &i in &chosen {
-            for _ in 0..8 {
-                let d = [
-                    rng.random_range(-1.0..1.0),
-                    rng.random_range(-1.0..1.0),
-                    rng.random_range(-1.0..1.0),
-                ];
+        for &(i, n) in &chosen {
+            for attempt in 0..8 {
+                // First lift the vertex off the opposite face (a flat cell gains height), then
+                // fall back to random displacements.
+                let d: [f64; 3] = if attempt == 0 {
+                    let s = 0.1 + 0.1 * rng.random::<f64>();
+                    [
+                        s * n[0] + 0.05 * rng.random_range(-1.0..1.0),
+                        s * n[1] + 0.05 * rng.random_range(-1.0..1.0),
+                        s * n[2] + 0.05 * rng.random_range(-1.0..1.0),
+                    ]
+                } else {
+                    [
+                        0.2 * rng.random_range(-1.0..1.0),
+                        0.2 * rng.random_range(-1.0..1.0),
+                        0.2 * rng.random_range(-1.0..1.0),
+                    ]
+                };
                 let q = [
-                    pts[i][0] + 0.2 * h * d[0],
-                    pts[i][1] + 0.2 * h * d[1],
-                    pts[i][2] + 0.2 * h * d[2],
+                    pts[i][0] + h * d[0],
+                    pts[i][1] + h * d[1],
+                    pts[i][2] + h * d[2],
                 ];
                 if movable(solid, q) {
                     base[i] = Some((pts[i], w[i]));
@@ -252,15 +284,22 @@ pub fn mesh_solid_with(
             }
         }
         (tets, peeled) = triangulate(&pts)?;
-        (w, bad) = worst(&pts, &tets);
+        (w, bad, key) = worst(&pts, &tets);
+        if better(key, best.3) {
+            best = (pts.clone(), tets.clone(), peeled, key, bad.len());
+        }
+        if bad.is_empty() {
+            break;
+        }
     }
-    let _ = bad;
+    let (pts, tets, peeled, _, off_target) = best;
     let mesh = TetMesh::new(pts, tets)?;
     let report = MeshReport {
         boundary_vertices: ns,
         interior_vertices: mesh.vertices.len() - ns,
         slivers_before,
         slivers_after: mesh.quality().slivers,
+        off_target_after: off_target,
         sliver_rounds: rounds,
         peeled,
     };

@@ -30,6 +30,27 @@ pub fn dihedral_angles(p: [[f64; 3]; 4]) -> [f64; 6] {
     })
 }
 
+/// The smallest and largest dihedral angles of a tetrahedron in radians (two arccos, not six).
+pub fn dihedral_extremes(p: [[f64; 3]; 4]) -> (f64, f64) {
+    let n: Vec<[f64; 3]> = crate::mesh::FACES
+        .iter()
+        .map(|f| {
+            let c = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
+            let l = norm(c);
+            [c[0] / l, c[1] / l, c[2] / l]
+        })
+        .collect();
+    let (mut c_max, mut c_min) = (-1.0f64, 1.0f64);
+    for k in 0..4 {
+        for l in k + 1..4 {
+            let c = -dot(n[k], n[l]);
+            c_max = c_max.max(c);
+            c_min = c_min.min(c);
+        }
+    }
+    (c_max.clamp(-1.0, 1.0).acos(), c_min.clamp(-1.0, 1.0).acos())
+}
+
 /// The smallest dihedral angle of a tetrahedron in radians (one arccos instead of six).
 pub fn min_dihedral_angle(p: [[f64; 3]; 4]) -> f64 {
     let n: Vec<[f64; 3]> = crate::mesh::FACES
@@ -238,6 +259,9 @@ mod tests {
             assert!((d[k] - (1.0 / 3f64.sqrt()).acos()).abs() < 1e-14);
         }
         assert!((min_dihedral_angle(p) - (1.0 / 3f64.sqrt()).acos()).abs() < 1e-14);
+        let (lo, hi) = dihedral_extremes(p);
+        assert!((lo - (1.0 / 3f64.sqrt()).acos()).abs() < 1e-14);
+        assert!((hi - std::f64::consts::FRAC_PI_2).abs() < 1e-14);
         // r_in = 1/(3+√3), R = √3/2: ratio 3·r_in/R = 2√3/(3+√3).
         let expect = 2.0 * 3f64.sqrt() / (3.0 + 3f64.sqrt());
         assert!((radius_ratio(p) - expect).abs() < 1e-14);
