@@ -1,7 +1,187 @@
-//! Error-vs-runtime benchmarks of the mesh area.
+//! Error-vs-runtime benchmarks of the mesh area: the ball mesher at edge a = 0.3, 0.2, 0.1, 0.05
+//! (the accuracy knob is the mesh spacing a; the error is the relative volume deficit against
+//! 4πR³/3, which scales as 3a²/(8R²)), with quality figures in the note; the Delaunay
+//! tetrahedralisation alone on the same points; and with `--python` gmsh
+//! (scripts/bench/gmsh_ball.py) on the same ball and sizes, its meshes read back with
+//! `TetMesh::read_msh` so both get identical quality measures.
 
-use super::{BenchOpts, Row};
+use super::{BenchOpts, Row, time_per_call};
+use elastocap_mesh::{MeshOptions, Solid, TetMesh, delaunay, mesh_solid_with};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
 
-pub(super) fn run(_opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
-    Ok(vec![])
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn row(method: &str, a: f64, error: f64, kind: &str, s: f64, note: String) -> Row {
+    Row {
+        area: "mesh".into(),
+        method: method.into(),
+        knob: "edge a".into(),
+        knob_value: a,
+        error,
+        error_kind: kind.into(),
+        seconds: s,
+        note,
+    }
+}
+
+const VOLUME_ERROR: &str = "1 − V_mesh/(4π/3), unit ball";
+
+/// Quality figures of a mesh, the same for ours and gmsh's.
+fn describe(m: &TetMesh, a: f64) -> anyhow::Result<String> {
+    let topo = m.topology()?;
+    let q = m.quality();
+    let e = m.edge_stats(&topo.edges);
+    let h = &q.radius_ratio_histogram;
+    let below_half: usize = h[..5].iter().sum();
+    Ok(format!(
+        "V={} T={} χ={}; edge/a {:.3}±{:.3}; dihedral min {:.1}° max {:.1}°; radius ratio min {:.3} mean {:.3}, <0.5: {:.2} %; slivers (<10°) {}; anisotropy {:.4}",
+        m.vertices.len(),
+        m.tets.len(),
+        topo.surface_euler_characteristic(),
+        e.mean / a,
+        e.std / a,
+        q.min_dihedral_deg,
+        q.max_dihedral_deg,
+        q.min_radius_ratio,
+        q.mean_radius_ratio,
+        100.0 * below_half as f64 / m.tets.len() as f64,
+        q.slivers,
+        e.anisotropy(),
+    ))
+}
+
+pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
+    let sizes: &[f64] = if opts.quick {
+        &[0.3, 0.2]
+    } else {
+        &[0.3, 0.2, 0.1, 0.05]
+    };
+    let exact = 4.0 / 3.0 * std::f64::consts::PI;
+    let ball = Solid::Ball { radius: 1.0 };
+    let mut rows = Vec::new();
+    for &a in sizes {
+        // Large meshes take seconds: time one run; small ones by time_per_call.
+        let t0 = Instant::now();
+        let (m, rep) = mesh_solid_with(&ball, a, 1, &MeshOptions::default())?;
+        let once = t0.elapsed().as_secs_f64();
+        let seconds = if once < 0.5 {
+            time_per_call(if opts.quick { 0.5 } else { 2.0 }, || {
+                mesh_solid_with(&ball, a, 1, &MeshOptions::default())
+            })
+        } else {
+            once
+        };
+        let err = 1.0 - m.volume() / exact;
+        let note = format!(
+            "{}; slivers before removal {} ({} rounds); estimate 3a²/8 = {:.2e}",
+            describe(&m, a)?,
+            rep.slivers_before,
+            rep.sliver_rounds,
+            3.0 * a * a / 8.0
+        );
+        rows.push(row(
+            "elastocap ball mesher (Poisson disk + ODT + sliver perturbation)",
+            a,
+            err,
+            VOLUME_ERROR,
+            seconds,
+            note,
+        ));
+        let pts = m.vertices.clone();
+        let td = if once < 0.5 {
+            time_per_call(if opts.quick { 0.3 } else { 1.0 }, || delaunay(&pts))
+        } else {
+            let t = Instant::now();
+            let _ = delaunay(&pts)?;
+            t.elapsed().as_secs_f64()
+        };
+        rows.push(row(
+            "elastocap Delaunay (Bowyer–Watson, exact predicates) on the final points",
+            a,
+            err,
+            VOLUME_ERROR,
+            td,
+            format!(
+                "{} points, {:.2} µs per point",
+                pts.len(),
+                1e6 * td / pts.len() as f64
+            ),
+        ));
+    }
+    if opts.python {
+        match gmsh(sizes) {
+            Ok(mut r) => rows.append(&mut r),
+            Err(e) => rows.push(row(
+                "gmsh 3-D Delaunay (Python gmsh)",
+                f64::NAN,
+                f64::NAN,
+                "not run",
+                f64::NAN,
+                format!("gmsh comparison failed: {e}"),
+            )),
+        }
+    }
+    Ok(rows)
+}
+
+/// Runs scripts/bench/gmsh_ball.py in target/bench-venv (created on demand, `pip install gmsh`).
+fn gmsh(sizes: &[f64]) -> anyhow::Result<Vec<Row>> {
+    let root = root();
+    let venv = root.join("target/bench-venv");
+    let py = venv.join("bin/python");
+    if !py.exists() {
+        let ok = Command::new("python3")
+            .arg("-m")
+            .arg("venv")
+            .arg(&venv)
+            .status()?
+            .success();
+        anyhow::ensure!(ok, "python3 -m venv failed");
+    }
+    if !Command::new(&py)
+        .args(["-c", "import gmsh"])
+        .status()?
+        .success()
+    {
+        let ok = Command::new(&py)
+            .args(["-m", "pip", "install", "-q", "gmsh"])
+            .status()?
+            .success();
+        anyhow::ensure!(ok, "pip install gmsh failed");
+    }
+    let out_dir = root.join("target/bench-gmsh");
+    let mut cmd = Command::new(&py);
+    cmd.arg(root.join("scripts/bench/gmsh_ball.py"))
+        .arg(&out_dir);
+    for a in sizes {
+        cmd.arg(a.to_string());
+    }
+    let out = cmd.output()?;
+    anyhow::ensure!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+    let exact = 4.0 / 3.0 * std::f64::consts::PI;
+    let mut rows = Vec::new();
+    for r in v.as_array().cloned().unwrap_or_default() {
+        let a = r["a"].as_f64().unwrap_or(f64::NAN);
+        let seconds = r["seconds"].as_f64().unwrap_or(f64::NAN);
+        let path = r["path"].as_str().unwrap_or_default().to_string();
+        let m = TetMesh::read_msh(&path)?;
+        rows.push(row(
+            "gmsh 3-D Delaunay + optimisation (Python gmsh, OCC sphere, size a)",
+            a,
+            1.0 - m.volume() / exact,
+            VOLUME_ERROR,
+            seconds,
+            format!("{}; read back with TetMesh::read_msh", describe(&m, a)?),
+        ));
+    }
+    Ok(rows)
 }
