@@ -221,6 +221,9 @@ fn insert_roots(
     Ok(out)
 }
 
+/// Relative tolerance for the auxiliary roots of F''' and F'' that split the grid cells.
+const AUX_TOL: f64 = 1e-8;
+
 /// All roots of `F'` given nodes with derivatives and a pointwise evaluator.
 pub(crate) fn stationary_points(
     nodes: Vec<(f64, D5)>,
@@ -229,8 +232,13 @@ pub(crate) fn stationary_points(
     iters: &mut usize,
 ) -> Result<Vec<(f64, D5)>, Error> {
     let mut scratch = Vec::new();
-    let p3 = insert_roots(nodes, 3, eval, opts, iters, &mut scratch)?;
-    let p2 = insert_roots(p3, 2, eval, opts, iters, &mut scratch)?;
+    // Roots of F''' and F'' only split cells; they need not be accurate.
+    let aux = MinimaOptions {
+        tol: opts.tol.max(AUX_TOL),
+        ..*opts
+    };
+    let p3 = insert_roots(nodes, 3, eval, &aux, iters, &mut scratch)?;
+    let p2 = insert_roots(p3, 2, eval, &aux, iters, &mut scratch)?;
     let mut roots = Vec::new();
     insert_roots(p2, 1, eval, opts, iters, &mut roots)?;
     roots.sort_by(|a, b| a.0.total_cmp(&b.0));

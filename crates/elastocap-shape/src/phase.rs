@@ -478,13 +478,7 @@ fn continue_curve(
 type SolveX1<'a> = &'a dyn Fn(f64, &[f64]) -> Option<(f64, Vec<f64>)>;
 
 /// Secant iteration for a root of `r(x)` (which also returns a state) from `x0`, `x1`.
-fn secant(
-    r: SolveX1,
-    x0: f64,
-    x1: f64,
-    state: &[f64],
-    xtol: f64,
-) -> Option<(f64, Vec<f64>)> {
+fn secant(r: SolveX1, x0: f64, x1: f64, state: &[f64], xtol: f64) -> Option<(f64, Vec<f64>)> {
     let (mut x0, mut x1) = (x0, x1);
     if x0 == x1 {
         x0 = x1 - 10.0 * xtol.max(f64::EPSILON * x1.abs());
@@ -786,8 +780,47 @@ pub fn transition_lines<M: StrainEnergy>(
             kept.push(l.clone());
         }
     }
+    let mut kept = join_pieces(kept, win);
     close_at_critical_point(&make, win, &mut kept);
     Ok(kept)
+}
+
+/// Joins pieces of the same kind whose ends lie within 2 % of the window of each other (a trace
+/// that stalled in a thin coexistence band, resumed from another seed).
+fn join_pieces(mut lines: Vec<TransitionLine>, win: &Window) -> Vec<TransitionLine> {
+    let (xs, gs) = ((win.x.1 - win.x.0).abs(), (win.gamma.1 - win.gamma.0).abs());
+    let d = |p: &LinePoint, q: &LinePoint| ((p.x - q.x) / xs).hypot((p.gamma_r - q.gamma_r) / gs);
+    'outer: loop {
+        for i in 0..lines.len() {
+            for j in 0..lines.len() {
+                if i == j
+                    || lines[i].kind != lines[j].kind
+                    || lines[i].kind == LineKind::SphereStability
+                {
+                    continue;
+                }
+                let (a, b) = (&lines[i].points, &lines[j].points);
+                let (a_last, b_first, b_last) = (
+                    a.last().expect("non-empty"),
+                    b.first().expect("non-empty"),
+                    b.last().expect("non-empty"),
+                );
+                let mut tail = if d(a_last, b_first) < 0.02 {
+                    b.clone()
+                } else if d(a_last, b_last) < 0.02 {
+                    b.iter().rev().cloned().collect()
+                } else {
+                    continue;
+                };
+                let mut joined = lines[i].points.clone();
+                joined.append(&mut tail);
+                lines[i].points = joined;
+                lines.remove(j);
+                continue 'outer;
+            }
+        }
+        return lines;
+    }
 }
 
 /// Next to the critical point the band between a first-order line and its spinodal narrows like
