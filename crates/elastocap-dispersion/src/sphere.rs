@@ -331,6 +331,14 @@ fn solve_s1(k: &Consts, gamma_eff: f64, opts: &SolveOptions) -> Result<Mode, Err
     if delta == 0.0 {
         return Ok(finish(0.0, 0, 0.0, f64::INFINITY));
     }
+    if !(delta * k.big_l).is_finite() {
+        // ω̃² ≈ Γ l(l−1)(l+2) itself would overflow
+        return Err(Error::InvalidParameter {
+            name: "gamma_eff",
+            value: gamma_eff,
+            allowed: "|Γ| l(l−1)(l+2) < f64::MAX (ω̃_R² must be representable)",
+        });
+    }
     let h = |x: f64| h_s1(k, x, delta, form).map(|v| v.0);
     let (a, b, p1) = if delta < 0.0 {
         (delta * k.big_l, delta / k0(k), f64::INFINITY)
@@ -347,6 +355,14 @@ fn solve_s1(k: &Consts, gamma_eff: f64, opts: &SolveOptions) -> Result<Mode, Err
         }
     };
     let (fa, fb) = (h(a)?, h(b)?);
+    // The bracket ends are exact bounds; for extreme Γ the root sits at an end to within
+    // rounding, and the sign of h̃ there is noise: then that end is the root.
+    for (x, fx) in [(a, fa), (b, fb)] {
+        let (_, scale) = h_s1(k, x, delta, form)?;
+        if fx.abs() <= 64.0 * f64::EPSILON * scale {
+            return Ok(finish(x, 0, fx.abs() / scale, p1));
+        }
+    }
     let tol = Tol {
         rel: opts.tol,
         abs: f64::MIN_POSITIVE,

@@ -131,15 +131,18 @@ pub(super) fn d_hat(k: &Consts, x: f64, big_gamma: f64, form: Form) -> Result<f6
 
 /// The s = 1 function $\tilde h(x) = x[(2l+3-2R_l)/L + cR_lR_{l+1}] - \delta(2l+3-2R_l)$,
 /// $\delta = \Gamma - \Gamma_c$: $(2l+3-2R_l)(\Phi_l(x)-\Gamma)$ written so that no term cancels
-/// as $x \to 0$. Valid on $(-\infty, P_1]$. Returns $(\tilde h, \text{scale})$ with the scale of
-/// its terms for a relative residual.
+/// as $x \to 0$. Valid on $(-\infty, P_1]$. Returns $(\tilde h, \text{scale})$ with the size of
+/// its terms before cancellation, for a relative residual.
 pub(super) fn h_s1(k: &Consts, x: f64, delta: f64, form: Form) -> Result<(f64, f64), Error> {
     let r0 = ratio(k.l, x, form)?;
     let r1 = ratio(k.l + 1, x, form)?;
     let n = 2.0 * k.t - 2.0 * r0;
     let a = x * (n / k.big_l + k.c * r0 * r1);
     let b = delta * n;
-    Ok((a - b, a.abs() + b.abs()))
+    // the size of the terms before any cancellation, n included (it vanishes at P_1)
+    let n_size = 2.0 * k.t + 2.0 * r0.abs();
+    let scale = x.abs() * (n_size / k.big_l + k.c * (r0 * r1).abs()) + delta.abs() * n_size;
+    Ok((a - b, scale))
 }
 
 /// $K(0) = 1/L + c/(2l+1)$: $\Phi_l(x) = \Gamma_c + xK(x)$ and $K(x) \le K(0)$ for $x \le 0$.

@@ -664,3 +664,56 @@ fn compressible_bad_input() {
         "omega2"
     );
 }
+
+mod robustness {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+        /// Any valid input gives a finite root that solves the relation: Φ_l brackets Γ within
+        /// 1e-9 relative in ω̃², and the sign of ω̃² is that of γ̃_R − γ̃_c.
+        #[test]
+        fn omega_is_finite_and_solves_the_relation(
+            l in 2u32..400,
+            g in -50.0f64..50.0,
+            lk in -8.0f64..4.0,
+        ) {
+            let kap = 10f64.powf(lk);
+            let m = mode(l, 1, &Droplet::new(g, kap), &SolveOptions::default()).unwrap();
+            // 1e-12 tolerance in ω̃² times the slope x dh̃/dx relative to the terms of h̃, which
+            // near the branch edge grows like x R_l'/(2l+3) ≲ x
+            prop_assert!(m.residual < 1e-11 * (1.0 + m.omega2.abs()), "residual {}", m.residual);
+            let w = m.omega;
+            prop_assert_eq!(w, sphere::omega(l, g, kap).unwrap());
+            prop_assert!(w.re.is_finite() && w.im.is_finite());
+            prop_assert!(w.re == 0.0 || w.im == 0.0);
+            let x = if w.im > 0.0 { -w.im * w.im } else { w.re * w.re };
+            let t = threshold_gamma(l, kap).unwrap();
+            prop_assert_eq!(x < 0.0, g < t);
+            let gam = g + kap * f64::from(l) * f64::from(l + 1);
+            let phi = |x: f64| tension_of_omega2(l, x, Form::BesselRatio).unwrap();
+            // (not past the branch edge P_1, where Φ_l jumps; near it Γ is huge and Φ_l steep,
+            // and a root within the tolerance of P_1 is P_1 itself)
+            let d = 1e-9 * x.abs().max(1e-300);
+            prop_assert!(phi(x - d) <= gam, "l={} Γ={} x={}", l, gam, x);
+            if x < m.branch.1 * (1.0 - 1e-12) {
+                let hi = (x + d).min(0.5 * (x + m.branch.1));
+                prop_assert!(gam <= phi(hi), "l={} Γ={} x={}", l, gam, x);
+            }
+        }
+    }
+
+    #[test]
+    fn extreme_tensions_are_errors_or_roots_never_nan() {
+        for &g in &[-1e300, -1e200, 1e200, 1e300] {
+            for l in [2u32, 1000] {
+                match mode_for_tension(l, 1, g, &SolveOptions::default()) {
+                    Ok(m) => assert!(m.omega2.is_finite(), "l={l} Γ={g}"),
+                    Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "gamma_eff"),
+                    Err(e) => panic!("l={l} Γ={g}: {e}"),
+                }
+            }
+        }
+    }
+}
