@@ -419,8 +419,8 @@ pub fn branch_edges(l: u32, n: usize) -> Result<Vec<f64>, Error> {
 /// $\Phi_l(x)$: the effective tension $\Gamma$ at which $x = \tilde\omega_R^2$ solves
 /// Eq. (DispersionSphere) of the paper, the explicit inverse of the dispersion relation.
 ///
-/// Increasing in $x$ between the branch edges ([`branch_edges`]), where it is infinite (`Err`
-/// exactly there is not attempted: the value is huge). Any real $x$.
+/// Increasing in $x$ between the branch edges ([`branch_edges`]); at an edge it has a pole (the
+/// value there is huge or $\pm\infty$, never NaN). Any finite real $x$.
 ///
 /// ```
 /// use elastocap_dispersion::sphere::{Form, tension_of_omega2};
