@@ -75,21 +75,21 @@ impl GaussLegendre {
             }
             // Polish in double-double: the f64 recurrence loses ~1e-12 in P_{n−1} near ±1 (it is
             // small next to the O(1) P_k of low k), and the weight formula is sensitive to the
-            // node's rounding (∝ n δθ). One Newton step on P_n in double-double fixes both.
-
+            // node's rounding (∝ n δθ). One double-double pass at x0 gives P_n, P_{n−1}, P_{n−2};
+            // a Newton step δ = −P_n/P_n' moves to the root, and P_{n−1}, 1 − x² are carried to
+            // x0 + δ to first order (δ ~ ulp, so δ² terms are far below 1e-30).
             let x0 = theta.cos();
-            let (pn, pnm1) = legendre_dd(n, Dd::from(x0));
-            let omx2 = Dd::from(1.0).sub(Dd::from(x0).mul(Dd::from(x0)));
-            // P_n' = n (P_{n−1} − x P_n) / (1 − x²)
-            let dpn = nf * (pnm1.sub(pn.mul_f64(x0)).hi) / omx2.hi;
+            let (pn, pnm1, pnm2) = legendre_dd(n, x0);
+            let omx2_0 = Dd::from(1.0).sub(Dd::prod(x0, x0));
+            // P_n' = n (P_{n−1} − x P_n) / (1 − x²), P_{n−1}' = (n−1)(P_{n−2} − x P_{n−1}) / (1 − x²)
+            let dpn = nf * pnm1.sub(pn.mul_f64(x0)).hi / omx2_0.hi;
             let delta = -(pn.hi + pn.lo) / dpn;
-            let xd = Dd::two_sum(x0, delta);
-            let (_, pm1) = legendre_dd(n, xd);
-            let omx2 = Dd::from(1.0).sub(xd.mul(xd));
-            let pm1 = pm1.hi + pm1.lo;
-            let x = xd.hi;
+            let dpnm1 = (nf - 1.0) * (pnm2.hi - x0 * pnm1.hi) / omx2_0.hi;
+            let pm1 = pnm1.hi + (pnm1.lo + delta * dpnm1);
+            let omx2 = omx2_0.hi + (omx2_0.lo - 2.0 * x0 * delta);
+            let x = Dd::two_sum(x0, delta).hi;
             // w = 2 (1 − x²) / (n P_{n−1}(x))², valid at a root of P_n.
-            let w = 2.0 * (omx2.hi + omx2.lo) / (nf * nf * pm1 * pm1);
+            let w = 2.0 * omx2 / (nf * nf * pm1 * pm1);
             nodes[n - 1 - i] = x;
             weights[n - 1 - i] = w;
             nodes[i] = -x;
@@ -149,18 +149,24 @@ fn legendre_pair(n: usize, x: f64) -> (f64, f64) {
     (p1, p0)
 }
 
-/// `(P_n(x), P_{n−1}(x))` by the three-term recurrence in double-double arithmetic.
-fn legendre_dd(n: usize, x: Dd) -> (Dd, Dd) {
+/// `(P_n(x), P_{n−1}(x), P_{n−2}(x))` by the three-term recurrence in double-double
+/// arithmetic, for `n ≥ 2` and an exact double `x`.
+fn legendre_dd(n: usize, x: f64) -> (Dd, Dd, Dd) {
+    let mut pm = Dd::from(0.0);
     let mut p0 = Dd::from(1.0);
-    let mut p1 = x;
+    let mut p1 = Dd::from(x);
     for k in 2..=n {
         let kf = k as f64;
-        let a = x.mul_f64(2.0 * kf - 1.0);
-        let p2 = a.mul(p1).sub(p0.mul_f64(kf - 1.0)).div_f64(kf);
+        let p2 = p1
+            .mul_f64(x)
+            .mul_f64(2.0 * kf - 1.0)
+            .sub(p0.mul_f64(kf - 1.0))
+            .div_f64(kf);
+        pm = p0;
         p0 = p1;
         p1 = p2;
     }
-    (p1, p0)
+    (p1, p0, pm)
 }
 
 /// Minimal double-double number `hi + lo` (|lo| ≤ ulp(hi)/2).
@@ -193,10 +199,6 @@ impl Dd {
             hi: p,
             lo: a.mul_add(b, -p),
         }
-    }
-    fn mul(self, o: Self) -> Self {
-        let p = Self::prod(self.hi, o.hi);
-        Self::fast(p.hi, p.lo + (self.hi * o.lo + self.lo * o.hi))
     }
     fn mul_f64(self, b: f64) -> Self {
         let p = Self::prod(self.hi, b);
