@@ -42,9 +42,15 @@ def main():
         g[0].append(e["l"])
         g[1].append(z)
         g[2].append(want)
+        if z.imag == 0.0:
+            # SciPy's real-argument routine (float input), against our spherical_jn_real
+            g = groups.setdefault("real axis, float input (vs spherical_jn_real)", ([], [], []))
+            g[0].append(e["l"])
+            g[1].append(z.real)
+            g[2].append(want)
     for name, (ls, zs, wants) in groups.items():
         ls = np.array(ls)
-        zs = np.array(zs, dtype=complex)
+        zs = np.array(zs, dtype=float if name.startswith("real axis") else complex)
         wants = np.array(wants, dtype=complex)
         with np.errstate(all="ignore"):
             got = spherical_jn(ls, zs)
