@@ -338,7 +338,14 @@ fn tick_label(log: bool, v: f64) -> String {
                 format!("1e{}", r as i64)
             }
         } else {
-            format!("{:.3}", 10f64.powf(v))
+            // Off-decade ticks: two significant digits, whatever the decade.
+            let x = 10f64.powf(v);
+            if (0.01..1e4).contains(&x) {
+                let s = format!("{x:.2}");
+                s.trim_end_matches('0').trim_end_matches('.').to_string()
+            } else {
+                format!("{x:.1e}")
+            }
         }
     } else {
         let a = v.abs();
@@ -576,6 +583,9 @@ mod tests {
         assert_eq!(tick_label(true, 0.0), "1");
         assert_eq!(tick_label(false, 0.25), "0.25");
         assert_eq!(tick_label(false, 3.0), "3");
+        // Off-decade ticks keep their significant digits in every decade.
+        assert_eq!(tick_label(true, -3.5), "3.2e-4");
+        assert_eq!(tick_label(true, 0.5), "3.16");
     }
 
     #[test]
