@@ -105,7 +105,20 @@ impl Links {
 
 /// The Delaunay tetrahedralisation of `points` (indices into `points`, positively oriented).
 ///
+/// Unique even for co-spherical and coplanar points (symbolic perturbation ordered by the points'
+/// lexicographic order), so it does not depend on the order of `points`.
+///
 /// Errors: fewer than 4 points, non-finite coordinates, duplicate points or all points coplanar.
+///
+/// ```
+/// // The 8 corners of the unit cube (co-spherical) and its centre: the cells fill the cube.
+/// let mut p: Vec<[f64; 3]> =
+///     (0..8).map(|c| [(c & 1) as f64, ((c >> 1) & 1) as f64, ((c >> 2) & 1) as f64]).collect();
+/// p.push([0.5, 0.5, 0.5]);
+/// let tets = elastocap_mesh::delaunay(&p).unwrap();
+/// let mesh = elastocap_mesh::TetMesh::new(p, tets).unwrap();
+/// assert!((mesh.volume() - 1.0).abs() < 1e-15);
+/// ```
 pub fn delaunay(points: &[[f64; 3]]) -> Result<Vec<[usize; 4]>, Error> {
     delaunay_ordered(points, None)
 }

@@ -102,6 +102,16 @@ pub fn ball(radius: f64, edge: f64, seed: u64) -> Result<TetMesh, Error> {
 }
 
 /// A disordered tetrahedral mesh of a convex [`Solid`] with typical edge `edge`.
+///
+/// Errors as for [`ball`], with the solid's dimensions named.
+///
+/// ```
+/// use elastocap_mesh::{Solid, mesh_solid};
+/// // A box is a polyhedron: corners and edges are sampled, so the volume is exact.
+/// let s = Solid::Cuboid { half_extents: [0.6, 0.4, 0.3] };
+/// let m = mesh_solid(&s, 0.25, 3).unwrap();
+/// assert!((m.volume() - 8.0 * 0.6 * 0.4 * 0.3).abs() < 1e-13);
+/// ```
 pub fn mesh_solid(solid: &Solid, edge: f64, seed: u64) -> Result<TetMesh, Error> {
     mesh_solid_with(solid, edge, seed, &MeshOptions::default()).map(|(m, _)| m)
 }

@@ -125,6 +125,13 @@ impl TetMesh {
     ///
     /// Coordinates are written in Rust's shortest round-trip form, so reading gives the same
     /// numbers back.
+    ///
+    /// ```
+    /// let m = elastocap_mesh::ball(1.0, 0.5, 1).unwrap();
+    /// let path = std::env::temp_dir().join("elastocap-doctest-ball.vtu");
+    /// m.write_vtu(&path).unwrap();
+    /// assert_eq!(elastocap_mesh::TetMesh::read_vtu(&path).unwrap(), m);
+    /// ```
     pub fn write_vtu(&self, path: impl AsRef<Path>) -> Result<(), Error> {
         let path = path.as_ref();
         let topo = self.topology()?;

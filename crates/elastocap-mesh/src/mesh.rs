@@ -84,6 +84,15 @@ impl TetMesh {
 
     /// The same mesh mapped by x ↦ (sx·x, sy·y, sz·z) (an ellipsoid from a ball). Orientation is
     /// kept (vertex order reversed in each cell) when an odd number of factors is negative.
+    ///
+    /// ```
+    /// // The volume-preserving stretch (λ₀, λ₀^(−1/2), λ₀^(−1/2)) of an initially elongated
+    /// // ellipsoid (Fig. 3f) keeps the volume.
+    /// let m = elastocap_mesh::ball(1.0, 0.4, 2).unwrap();
+    /// let l0: f64 = 1.2;
+    /// let e = m.stretched([l0, l0.powf(-0.5), l0.powf(-0.5)]).unwrap();
+    /// assert!((e.volume() / m.volume() - 1.0).abs() < 1e-13);
+    /// ```
     pub fn stretched(&self, factors: [f64; 3]) -> Result<TetMesh, Error> {
         for (k, name) in ["factors[0]", "factors[1]", "factors[2]"]
             .iter()

@@ -9,6 +9,15 @@ pub const SLIVER_DIHEDRAL_DEG: f64 = 10.0;
 
 /// The six dihedral angles of a tetrahedron in radians, one per edge
 /// (01, 02, 03, 12, 13, 23).
+///
+/// ```
+/// // Regular tetrahedron: arccos(1/3) = 70.528779…° at every edge.
+/// let s = 1.0 / 2f64.sqrt();
+/// let p = [[1.0, 0.0, -s], [-1.0, 0.0, -s], [0.0, 1.0, s], [0.0, -1.0, s]];
+/// for d in elastocap_mesh::dihedral_angles(p) {
+///     assert!((d.to_degrees() - 70.52877936550931).abs() < 1e-12);
+/// }
+/// ```
 pub fn dihedral_angles(p: [[f64; 3]; 4]) -> [f64; 6] {
     // Outward face normals n_k (face opposite vertex k); the dihedral angle at the edge
     // shared by faces k and l is π − ∠(n_k, n_l).
@@ -72,6 +81,13 @@ pub fn min_dihedral_angle(p: [[f64; 3]; 4]) -> f64 {
 }
 
 /// Radius ratio 3·r_in/R_circ: 1 for the regular tetrahedron, 0 for a flat one.
+///
+/// ```
+/// // Corner tetrahedron: r_in = 1/(3 + √3), R_circ = √3/2.
+/// let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// let expect = 2.0 * 3f64.sqrt() / (3.0 + 3f64.sqrt());
+/// assert!((elastocap_mesh::radius_ratio(p) - expect).abs() < 1e-15);
+/// ```
 pub fn radius_ratio(p: [[f64; 3]; 4]) -> f64 {
     let (a, b, c) = (sub(p[1], p[0]), sub(p[2], p[0]), sub(p[3], p[0]));
     let six_v = dot(a, cross(b, c));

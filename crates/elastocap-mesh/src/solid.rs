@@ -115,6 +115,13 @@ impl Solid {
     }
 
     /// Exact volume: 4πr³/3, 8·hx·hy·hz, 2πr²h, 2πr²h/3, 2πh(r₀² + r₀r₁ + r₁²)/3.
+    ///
+    /// ```
+    /// use elastocap_mesh::Solid;
+    /// let f = Solid::TruncatedCone { half_height: 0.5, bottom_radius: 1.0, top_radius: 0.5 };
+    /// // π h (R² + R r + r²)/3 with h = 1: 7π/12.
+    /// assert!((f.volume() - 7.0 * std::f64::consts::PI / 12.0).abs() < 1e-15);
+    /// ```
     pub fn volume(&self) -> f64 {
         match *self {
             Solid::Ball { radius } => 4.0 / 3.0 * PI * radius.powi(3),
