@@ -403,6 +403,48 @@ mod tests {
     }
 
     #[test]
+    fn non_star_shaped_body_is_oriented_from_its_cells() {
+        // A U of 7 unit cubes (arms 3 high): no interior point sees the whole boundary, so an
+        // orientation "away from an interior point" would fail; ours comes from the cells.
+        let cubes = [(0, 0), (1, 0), (2, 0), (0, 1), (0, 2), (2, 1), (2, 2)];
+        let one = cube();
+        let mut index = HashMap::new();
+        let mut vertices = Vec::new();
+        let mut tets = Vec::new();
+        for (cx, cy) in cubes {
+            let mut local = [0usize; 8];
+            for (k, p) in one.vertices.iter().enumerate() {
+                let key = (p[0] as i64 + cx, p[1] as i64 + cy, p[2] as i64);
+                local[k] = *index.entry(key).or_insert_with(|| {
+                    vertices.push([key.0 as f64, key.1 as f64, key.2 as f64]);
+                    vertices.len() - 1
+                });
+            }
+            // The Kuhn triangulation is translation invariant, hence conforming across faces.
+            tets.extend(one.tets.iter().map(|t| t.map(|i| local[i])));
+        }
+        let m = TetMesh::new(vertices, tets).unwrap();
+        let t = m.topology().unwrap();
+        assert_eq!(t.surface_euler_characteristic(), 2);
+        // Divergence theorem with the triangles' orientation: Σ (origin, triangle) volumes = 7.
+        let enclosed: f64 = t
+            .surface_triangles
+            .iter()
+            .map(|f| {
+                let [a, b, c] = f.map(|i| m.vertices[i]);
+                dot(a, cross(b, c)) / 6.0
+            })
+            .sum();
+        assert!((enclosed - 7.0).abs() < 1e-13 && (m.volume() - 7.0).abs() < 1e-13);
+        // Every triangle's normal points away from its own cell.
+        for (f, &ti) in t.surface_triangles.iter().zip(&t.surface_triangle_tet) {
+            let [a, b, c] = f.map(|i| m.vertices[i]);
+            let d = m.tets[ti].iter().find(|v| !f.contains(v)).unwrap();
+            assert!(dot(cross(sub(b, a), sub(c, a)), sub(m.vertices[*d], a)) < 0.0);
+        }
+    }
+
+    #[test]
     fn stretch_scales_volume() {
         let m = cube().stretched([2.0, 0.5, -3.0]).unwrap();
         assert!((m.volume() - 3.0).abs() < 1e-14);
