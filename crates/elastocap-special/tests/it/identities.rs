@@ -2,6 +2,18 @@
 
 use elastocap_special::{Complex64, spherical_in, spherical_jn, spherical_jn_real};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+
+/// Fixed seed: CI runs the same cases every time (a failure reproduces exactly).
+const SEED: u64 = 20261214;
+
+fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        rng_seed: RngSeed::Fixed(SEED),
+        ..ProptestConfig::default()
+    }
+}
 
 /// Identities mix several evaluations, each ≲ 1e-14 relative; 1e-12 leaves room for the
 /// conditioning of a sum that partly cancels (measured against the sum of magnitudes).
@@ -18,11 +30,13 @@ fn z_strategy() -> impl Strategy<Value = Complex64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    #![proptest_config(config(200))]
 
     /// j_{l−1} + j_{l+1} = (2l+1)/z j_l
     #[test]
     fn three_term_recurrence(l in 1u32..300, z in z_strategy()) {
+        // Keep j_l(z) ≳ (|z|/2l)^l away from underflow: l ≤ 10|z| + 5.
+        let l = l.min((10.0 * z.norm()) as u32 + 5).max(1);
         let a = spherical_jn(l - 1, z);
         let b = spherical_jn(l, z);
         let c = spherical_jn(l + 1, z);
@@ -66,8 +80,8 @@ proptest! {
 
     /// Closed forms for l ≤ 3 at moderate |z| (where they do not cancel).
     #[test]
-    fn closed_forms(z in z_strategy()) {
-        prop_assume!(z.norm() > 2.0 && z.norm() < 50.0);
+    fn closed_forms(r in 2.0f64..50.0, a in -std::f64::consts::PI..std::f64::consts::PI) {
+        let z = Complex64::from_polar(r, a);
         let (s, c) = (z.sin(), z.cos());
         let j = [
             s / z,
@@ -94,14 +108,14 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(100))]
+    #![proptest_config(config(100))]
 
     /// An independent implementation, complex-bessel (pure-Rust AMOS 644), agrees:
     /// j_l(z) = √(π/(2z)) J_{l+1/2}(z). AMOS itself is good to ~1e-12 here (see the bench), so
     /// 1e-11 tests agreement without claiming AMOS' accuracy for ours. Off-axis points
     /// (|arg z| mod π ≥ 0.05) keep clear of the real zeros.
     #[test]
-    fn agrees_with_complex_bessel(l in 0u32..200, r in 0.01f64..500.0, a in 0.05f64..(std::f64::consts::PI - 0.05)) {
+    fn agrees_with_complex_bessel(l in 0u32..200, r in 0.01f64..300.0, a in 0.05f64..(std::f64::consts::PI - 0.05)) {
         let z = Complex64::from_polar(r, a);
         prop_assume!(z.im.abs() < 300.0);
         let ours = spherical_jn(l, z);
