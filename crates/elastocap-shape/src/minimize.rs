@@ -123,6 +123,35 @@ pub(crate) fn d5_from(c: [f64; 5]) -> D5 {
     [c[0], c[1], 2.0 * c[2], 6.0 * c[3], 24.0 * c[4]]
 }
 
+/// A function of λ that can produce its first `N` Taylor coefficients at any point.
+pub(crate) trait Series {
+    /// Taylor coefficients `c₀ … c_{N−1}` at `x`.
+    fn coeffs<const N: usize>(&self, x: f64) -> [f64; N];
+}
+
+impl<M: StrainEnergy> Series for Ellipsoid<M> {
+    fn coeffs<const N: usize>(&self, x: f64) -> [f64; N] {
+        self.taylor::<N>(x)
+    }
+}
+
+/// `[F, F', …]` up to derivative `need` (at least 2) at `x`, the rest NaN: the series arithmetic
+/// costs grow with the order, and refining a root of `F⁽ᵏ⁾` needs only `F⁽ᵏ⁺¹⁾`.
+pub(crate) fn upto(f: &impl Series, x: f64, need: usize) -> D5 {
+    let nan = f64::NAN;
+    match need {
+        0..=2 => {
+            let c = f.coeffs::<3>(x);
+            [c[0], c[1], 2.0 * c[2], nan, nan]
+        }
+        3 => {
+            let c = f.coeffs::<4>(x);
+            [c[0], c[1], 2.0 * c[2], 6.0 * c[3], nan]
+        }
+        _ => d5_from(f.coeffs::<5>(x)),
+    }
+}
+
 /// The log-spaced nodes of the search interval, clipped to the material's domain.
 pub(crate) fn grid<M: StrainEnergy>(e: &Ellipsoid<M>, opts: &MinimaOptions) -> Vec<f64> {
     let (dlo, dhi) = e.material.stretch_domain();
@@ -144,7 +173,7 @@ pub(crate) fn grid<M: StrainEnergy>(e: &Ellipsoid<M>, opts: &MinimaOptions) -> V
 
 /// Safeguarded Newton for component `k` of `eval` on a bracket with a sign change.
 fn refine(
-    eval: &impl Fn(f64) -> D5,
+    eval: &impl Fn(f64, usize) -> D5,
     k: usize,
     a: (f64, D5),
     b: (f64, D5),
@@ -153,13 +182,19 @@ fn refine(
     iters: &mut usize,
 ) -> Result<(f64, D5), Error> {
     let (mut lo, mut hi) = if a.1[k] < 0.0 { (a.0, b.0) } else { (b.0, a.0) };
-    let mut x = 0.5 * (a.0 + b.0);
+    // Start from the secant point: on a fine grid it is already close to the root.
+    let t = a.1[k] / (a.1[k] - b.1[k]);
+    let mut x = if t.is_finite() {
+        a.0 + t.clamp(0.05, 0.95) * (b.0 - a.0)
+    } else {
+        0.5 * (a.0 + b.0)
+    };
     let mut dx_old = (b.0 - a.0).abs();
     let mut dx = dx_old;
     let mut last = f64::INFINITY;
     for _ in 0..max_iter {
         *iters += 1;
-        let d = eval(x);
+        let d = eval(x, k + 1);
         let (f, fp) = (d[k], d[k + 1]);
         last = f;
         if f == 0.0 {
@@ -183,7 +218,7 @@ fn refine(
             lo + dx
         };
         if (xn - x).abs() <= tol * x.abs() || xn == lo || xn == hi {
-            let d = eval(xn);
+            let d = eval(xn, k + 1);
             return Ok((xn, d));
         }
         x = xn;
@@ -198,7 +233,7 @@ fn refine(
 fn insert_roots(
     pts: Vec<(f64, D5)>,
     k: usize,
-    eval: &impl Fn(f64) -> D5,
+    eval: &impl Fn(f64, usize) -> D5,
     opts: &MinimaOptions,
     iters: &mut usize,
     roots: &mut Vec<(f64, D5)>,
@@ -222,12 +257,12 @@ fn insert_roots(
 }
 
 /// Relative tolerance for the auxiliary roots of F''' and F'' that split the grid cells.
-const AUX_TOL: f64 = 1e-8;
+const AUX_TOL: f64 = 1e-5;
 
 /// All roots of `F'` given nodes with derivatives and a pointwise evaluator.
 pub(crate) fn stationary_points(
     nodes: Vec<(f64, D5)>,
-    eval: &impl Fn(f64) -> D5,
+    eval: &impl Fn(f64, usize) -> D5,
     opts: &MinimaOptions,
     iters: &mut usize,
 ) -> Result<Vec<(f64, D5)>, Error> {
@@ -293,8 +328,8 @@ pub(crate) fn minima<M: StrainEnergy>(
     opts: &MinimaOptions,
 ) -> Result<MinimaReport, Error> {
     opts.validate()?;
-    let eval = |x: f64| d5_from(e.taylor::<5>(x));
-    let nodes: Vec<(f64, D5)> = grid(e, opts).into_iter().map(|x| (x, eval(x))).collect();
+    let eval = |x: f64, need: usize| upto(e, x, need);
+    let nodes: Vec<(f64, D5)> = grid(e, opts).into_iter().map(|x| (x, eval(x, 4))).collect();
     let ends = (nodes[0].1, nodes[nodes.len() - 1].1);
     let mut iters = 0;
     let roots = stationary_points(nodes, &eval, opts, &mut iters)?;

@@ -60,6 +60,23 @@ fn parts5<M: StrainEnergy>(e: &Ellipsoid<M>, x: f64) -> (D5, D5) {
     (minimize::d5_from(p.c), minimize::d5_from(s.c))
 }
 
+/// The body at one γ̃, as a series in λ (`P + γ̃ S`).
+struct AtGamma<M> {
+    e: Ellipsoid<M>,
+    g: f64,
+}
+
+impl<M: StrainEnergy> minimize::Series for AtGamma<M> {
+    fn coeffs<const N: usize>(&self, x: f64) -> [f64; N] {
+        let (p, s) = self.e.parts(Tps::<N>::variable(x));
+        let mut c = [0.0; N];
+        for k in 0..N {
+            c[k] = p.c[k] + self.g * s.c[k];
+        }
+        c
+    }
+}
+
 fn combine(p: &D5, s: &D5, g: f64) -> D5 {
     let mut d = [0.0; 5];
     for k in 0..5 {
@@ -92,10 +109,8 @@ pub fn minima_along_gamma<M: StrainEnergy>(
     gammas
         .iter()
         .map(|&g| {
-            let eval = |x: f64| {
-                let (p, s) = parts5(&e0, x);
-                combine(&p, &s, g)
-            };
+            let body = AtGamma { e: e0, g };
+            let eval = |x: f64, need: usize| minimize::upto(&body, x, need);
             let pts: Vec<(f64, D5)> = nodes
                 .iter()
                 .map(|(x, p, s)| (*x, combine(p, s, g)))
@@ -355,13 +370,13 @@ fn spinodal_seeds<M: StrainEnergy>(
 ) -> Result<Vec<(f64, f64)>, Error> {
     let mut e0 = *e;
     e0.gamma_r = 0.0;
-    let eval = |x: f64| {
+    let eval = |x: f64, _need: usize| {
         let (f, f1, f2, f3, ..) = psi(&e0, x);
         [0.0, f, f1, f2, f3]
     };
     let nodes: Vec<(f64, D5)> = minimize::grid(&e0, &opts.minima)
         .into_iter()
-        .map(|x| (x, eval(x)))
+        .map(|x| (x, eval(x, 4)))
         .collect();
     let mut it = 0;
     let roots = minimize::stationary_points(nodes, &eval, &opts.minima, &mut it)?;
