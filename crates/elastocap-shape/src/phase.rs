@@ -69,9 +69,9 @@ struct AtGamma<M> {
 impl<M: StrainEnergy> minimize::Series for AtGamma<M> {
     fn coeffs<const N: usize>(&self, x: f64) -> [f64; N] {
         let (p, s) = self.e.parts(Tps::<N>::variable(x));
-        let mut c = [0.0; N];
-        for k in 0..N {
-            c[k] = p.c[k] + self.g * s.c[k];
+        let mut c = p.c;
+        for (ck, sk) in c.iter_mut().zip(s.c) {
+            *ck += self.g * sk;
         }
         c
     }
