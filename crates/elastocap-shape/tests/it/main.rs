@@ -5,4 +5,5 @@ mod derivatives;
 mod energy;
 mod minima;
 mod phase;
+mod plugin;
 mod quadrature;
