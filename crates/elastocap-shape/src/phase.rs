@@ -281,7 +281,19 @@ impl Window {
     }
 }
 
-/// Equal-energy point of two minima near `la`, `lb` at fixed body `e`, starting from `g`.
+/// Equal-energy point of two minima near `la`, `lb` at fixed body `e`, starting from `g`:
+/// returns $(\tilde\gamma_R, \lambda_a, \lambda_b)$ with $\tilde F(\lambda_a) = \tilde F(\lambda_b)$,
+/// both local minima, or `None` if they merge or one disappears on the way.
+///
+/// ```
+/// use elastocap_shape::{first_order_point, MooneyRivlinEllipsoid};
+/// let e = MooneyRivlinEllipsoid { alpha: 0.5, kappa_r: 0.3, ..Default::default() }.ellipsoid();
+/// let (g, a, b) = first_order_point(&e, -4.4, 0.6, 1.5, 1e-14).unwrap();
+/// let mut on = e;
+/// on.gamma_r = g;
+/// assert!((on.energy(a) - on.energy(b)).abs() < 1e-12);
+/// assert!(a < 1.0 && b > 1.0); // pancake and worm
+/// ```
 pub fn first_order_point<M: StrainEnergy>(
     e: &Ellipsoid<M>,
     g: f64,
@@ -343,7 +355,17 @@ fn psi(e: &Ellipsoid<impl StrainEnergy>, x: f64) -> (f64, f64, f64, f64, f64, f6
 }
 
 /// Spinodal point near `l` at fixed body `e`: $(\tilde\gamma_R, \lambda)$ with
-/// $\tilde F' = \tilde F'' = 0$.
+/// $\tilde F' = \tilde F'' = 0$ (a minimum merging with a maximum).
+///
+/// ```
+/// use elastocap_shape::{spinodal_point, MooneyRivlinEllipsoid};
+/// let e = MooneyRivlinEllipsoid { alpha: 0.1, kappa_r: 0.3, ..Default::default() }.ellipsoid();
+/// let (g, l) = spinodal_point(&e, 0.9, 1e-14).unwrap();
+/// let mut at = e;
+/// at.gamma_r = g;
+/// let d = at.derivatives(l);
+/// assert!(d[1].abs() < 1e-11 && d[2].abs() < 1e-10);
+/// ```
 pub fn spinodal_point<M: StrainEnergy>(e: &Ellipsoid<M>, l: f64, tol: f64) -> Option<(f64, f64)> {
     let mut x = l;
     for _ in 0..60 {
