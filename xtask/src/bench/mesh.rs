@@ -113,7 +113,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         ));
     }
     if opts.python {
-        match gmsh(sizes) {
+        match gmsh(sizes, &ball) {
             Ok(mut r) => rows.append(&mut r),
             Err(e) => rows.push(row(
                 "gmsh 3-D Delaunay (Python gmsh)",
@@ -128,8 +128,9 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     Ok(rows)
 }
 
-/// Runs scripts/bench/gmsh_ball.py in target/bench-venv (created on demand, `pip install gmsh`).
-fn gmsh(sizes: &[f64]) -> anyhow::Result<Vec<Row>> {
+/// Runs scripts/bench/gmsh_ball.py in target/bench-venv (created on demand, `pip install gmsh
+/// meshio`); it also reads one of our VTU files with meshio.
+fn gmsh(sizes: &[f64], ball: &Solid) -> anyhow::Result<Vec<Row>> {
     let root = root();
     let venv = root.join("target/bench-venv");
     let py = venv.join("bin/python");
@@ -143,24 +144,31 @@ fn gmsh(sizes: &[f64]) -> anyhow::Result<Vec<Row>> {
         anyhow::ensure!(ok, "python3 -m venv failed");
     }
     if !Command::new(&py)
-        .args(["-c", "import gmsh"])
+        .args(["-c", "import gmsh, meshio"])
         .status()?
         .success()
     {
         let ok = Command::new(&py)
-            .args(["-m", "pip", "install", "-q", "gmsh"])
+            .args(["-m", "pip", "install", "-q", "gmsh", "meshio"])
             .status()?
             .success();
-        anyhow::ensure!(ok, "pip install gmsh failed");
+        anyhow::ensure!(ok, "pip install gmsh meshio failed");
     }
     let out_dir = root.join("target/bench-gmsh");
+    std::fs::create_dir_all(&out_dir)?;
+    let ours = mesh_solid_with(ball, 0.2, 1, &MeshOptions::default())?.0;
+    let vtu = out_dir.join("elastocap_ball_a0.2.vtu");
+    ours.write_vtu(&vtu)?;
     let mut cmd = Command::new(&py);
     cmd.arg(root.join("scripts/bench/gmsh_ball.py"))
         .arg(&out_dir);
     for a in sizes {
         cmd.arg(a.to_string());
     }
+    cmd.arg("--meshio-check").arg(&vtu);
+    let t = Instant::now();
     let out = cmd.output()?;
+    let wall = t.elapsed().as_secs_f64();
     anyhow::ensure!(
         out.status.success(),
         "{}",
@@ -169,7 +177,22 @@ fn gmsh(sizes: &[f64]) -> anyhow::Result<Vec<Row>> {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout)?;
     let exact = 4.0 / 3.0 * std::f64::consts::PI;
     let mut rows = Vec::new();
-    for r in v.as_array().cloned().unwrap_or_default() {
+    let mi = &v["meshio"];
+    let np = mi["points"].as_u64().unwrap_or(0) as f64;
+    let nt = mi["tetra"].as_u64().unwrap_or(0) as f64;
+    let mismatch = (np - ours.vertices.len() as f64).abs() + (nt - ours.tets.len() as f64).abs();
+    rows.push(row(
+        "meshio reads our VTU (write_vtu)",
+        0.2,
+        mismatch,
+        "Δ points + Δ tetra (absolute) vs the mesh written",
+        wall,
+        format!(
+            "meshio found {np} points, {nt} tetra, cell data {}, point data {}; seconds = whole Python run",
+            mi["cell_data"], mi["point_data"]
+        ),
+    ));
+    for r in v["gmsh"].as_array().cloned().unwrap_or_default() {
         let a = r["a"].as_f64().unwrap_or(f64::NAN);
         let seconds = r["seconds"].as_f64().unwrap_or(f64::NAN);
         let path = r["path"].as_str().unwrap_or_default().to_string();

@@ -1,4 +1,5 @@
 //! Integration tests of elastocap-mesh (one binary; modules are added beside this file).
 
 mod ball;
+mod files;
 mod solids;
