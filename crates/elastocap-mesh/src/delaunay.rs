@@ -218,7 +218,8 @@ fn morton_order(points: &[[f64; 3]], lo: [f64; 3], hi: [f64; 3]) -> Vec<usize> {
         k
     };
     let mut idx: Vec<usize> = (0..points.len()).collect();
-    idx.sort_by_key(|&i| (key(&points[i]), i));
+    // Cached: the key is computed once per point, not once per comparison.
+    idx.sort_by_cached_key(|&i| (key(&points[i]), i));
     idx
 }
 
