@@ -164,8 +164,19 @@ fn diagram<M: StrainEnergy>(
     chart.cells = Some(cells);
     chart.legend = Legend::UpperLeft;
     let mut seen = Vec::new();
+    let (wx, wg) = (x.1 - x.0, abs_gamma.1 - abs_gamma.0);
     for l in &lines {
-        let pts: Vec<(f64, f64)> = l.points.iter().map(|p| (p.x, -p.gamma_r)).collect();
+        let mut pts: Vec<(f64, f64)> = l.points.iter().map(|p| (p.x, -p.gamma_r)).collect();
+        // A first-order line that stalls just short of a known critical point (the λ₀ cut,
+        // which the tracer cannot close by itself) is drawn up to it.
+        if let (Some((cx, cg)), LineKind::FirstOrder { .. }) = (critical, l.kind) {
+            let near = |p: &(f64, f64)| ((p.0 - cx) / wx).hypot((p.1 + cg) / wg) < 0.05;
+            if pts.last().is_some_and(near) && pts.last() != Some(&(cx, -cg)) {
+                pts.push((cx, -cg));
+            } else if pts.first().is_some_and(near) && pts.first() != Some(&(cx, -cg)) {
+                pts.insert(0, (cx, -cg));
+            }
+        }
         let (name, s) = match l.kind {
             LineKind::FirstOrder { .. } => (
                 "first-order",
