@@ -281,6 +281,16 @@ mod tests {
     }
 
     #[test]
+    fn gent_limits_scale_as_the_paper_says() {
+        // Methods: divergences at λ ~ β (λ → 0) and λ ~ 1/√β (λ → ∞); precisely
+        // λ_lo = 2β + O(β²) from 2/λ ≈ 1/β and λ_hi = β^{-1/2} + O(1).
+        let beta = 1e-6;
+        let (lo, hi) = Gent { beta }.stretch_domain();
+        assert!((lo / (2.0 * beta) - 1.0).abs() < 1e-5, "{lo}");
+        assert!((hi * beta.sqrt() - 1.0).abs() < 2e-3, "{hi}");
+    }
+
+    #[test]
     fn invalid_parameters_are_named() {
         let e = MooneyRivlin { alpha: 1.5 }.validate().unwrap_err();
         assert!(matches!(e, Error::InvalidParameter { name: "alpha", .. }));

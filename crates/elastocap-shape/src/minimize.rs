@@ -152,6 +152,22 @@ pub(crate) fn upto(f: &impl Series, x: f64, need: usize) -> D5 {
     }
 }
 
+/// The search interval must overlap the material's domain (Gent: β(I₁ − 3) < 1).
+pub(crate) fn check_domain<M: StrainEnergy>(
+    e: &Ellipsoid<M>,
+    opts: &MinimaOptions,
+) -> Result<(), Error> {
+    let (dlo, dhi) = e.material.stretch_domain();
+    if opts.lambda_lo.max(dlo) >= opts.lambda_hi.min(dhi) {
+        return Err(Error::InvalidParameter {
+            name: "lambda_lo",
+            value: opts.lambda_lo,
+            allowed: "a search interval [lambda_lo, lambda_hi] that overlaps the material's domain",
+        });
+    }
+    Ok(())
+}
+
 /// The log-spaced nodes of the search interval, clipped to the material's domain.
 pub(crate) fn grid<M: StrainEnergy>(e: &Ellipsoid<M>, opts: &MinimaOptions) -> Vec<f64> {
     let (dlo, dhi) = e.material.stretch_domain();
@@ -328,6 +344,7 @@ pub(crate) fn minima<M: StrainEnergy>(
     opts: &MinimaOptions,
 ) -> Result<MinimaReport, Error> {
     opts.validate()?;
+    check_domain(e, opts)?;
     let eval = |x: f64, need: usize| upto(e, x, need);
     let nodes: Vec<(f64, D5)> = grid(e, opts).into_iter().map(|x| (x, eval(x, 4))).collect();
     let ends = (nodes[0].1, nodes[nodes.len() - 1].1);

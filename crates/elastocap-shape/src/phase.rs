@@ -96,6 +96,7 @@ pub fn minima_along_gamma<M: StrainEnergy>(
     let mut e0 = *e;
     e0.gamma_r = 0.0;
     e0.validate()?;
+    minimize::check_domain(&e0, opts)?;
     for &g in gammas {
         crate::material::check_range("gamma_r", g, f64::MIN, f64::MAX, "finite gamma_r")?;
     }

@@ -155,3 +155,23 @@ fn bad_options_are_rejected() {
         assert!(e.minima(&o).is_err());
     }
 }
+
+#[test]
+fn search_interval_outside_the_gent_domain_is_an_error() {
+    let e = GentEllipsoid {
+        beta: 1.0,
+        ..Default::default()
+    };
+    let o = MinimaOptions {
+        lambda_lo: 5.0,
+        lambda_hi: 50.0,
+        ..Default::default()
+    };
+    assert!(matches!(
+        e.minima(&o),
+        Err(elastocap_shape::Error::InvalidParameter {
+            name: "lambda_lo",
+            ..
+        })
+    ));
+}
