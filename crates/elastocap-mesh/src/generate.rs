@@ -162,7 +162,6 @@ pub fn mesh_solid_with(
     let movable = |solid: &Solid, p: [f64; 3]| {
         solid.contains(p) && solid.boundary_distance(p) >= 0.5 * BOUNDARY_GAP * h
     };
-    let _ = n_fixed;
     for _ in 0..opts.smoothing_sweeps {
         let tets = delaunay(&pts)?;
         let mut acc = vec![[0.0f64; 4]; pts.len()];
@@ -233,7 +232,7 @@ pub fn mesh_solid_with(
     // round. The best configuration seen is kept, since moves also change cells around.
     let mut base: Vec<Option<([f64; 3], f64)>> = vec![None; pts.len()];
     for _ in 0..opts.sliver_rounds {
-        for i in ns..pts.len() {
+        for i in n_fixed..pts.len() {
             if let Some((b, wb)) = base[i] {
                 if w[i] < wb {
                     pts[i] = b;
@@ -245,7 +244,11 @@ pub fn mesh_solid_with(
         let mut chosen: Vec<(usize, [f64; 3])> = bad
             .iter()
             .filter_map(|t| {
-                let inner: Vec<usize> = (0..4).filter(|&k| t[k] >= ns).collect();
+                // Interior vertices first; a cell of boundary points only moves a free one.
+                let mut inner: Vec<usize> = (0..4).filter(|&k| t[k] >= ns).collect();
+                if inner.is_empty() {
+                    inner = (0..4).filter(|&k| t[k] >= n_fixed).collect();
+                }
                 if inner.is_empty() {
                     return None;
                 }
@@ -264,6 +267,27 @@ pub fn mesh_solid_with(
         }
         rounds += 1;
         for &(i, n) in &chosen {
+            if i < ns {
+                // A free boundary point slides along the boundary.
+                for _ in 0..8 {
+                    let d = [
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-1.0..1.0),
+                    ];
+                    let q = solid.project([
+                        pts[i][0] + 0.25 * h * d[0],
+                        pts[i][1] + 0.25 * h * d[1],
+                        pts[i][2] + 0.25 * h * d[2],
+                    ]);
+                    if norm(sub(q, pts[i])) < 0.3 * h {
+                        base[i] = Some((pts[i], w[i]));
+                        pts[i] = q;
+                        break;
+                    }
+                }
+                continue;
+            }
             for attempt in 0..8 {
                 // First lift the vertex off the opposite face (a flat cell gains height), then
                 // fall back to random displacements.
