@@ -513,6 +513,53 @@ mod tests {
         assert!((vol - 36.0).abs() < 1e-12, "{vol}");
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 48, ..Default::default() })]
+        /// Mixed degenerate sets (lattice subsets: co-spherical and coplanar; points rounded onto
+        /// a sphere; random points): the cells are positive, locally Delaunay, and fill the
+        /// convex hull computed independently by parry.
+        #[test]
+        fn fills_the_convex_hull_of_degenerate_sets(
+            mask in proptest::collection::vec(proptest::bool::ANY, 64),
+            sphere in proptest::collection::vec((-1.0f64..1.0, 0.0f64..std::f64::consts::TAU), 0..40),
+            seed in 0u64..1000,
+        ) {
+            let mut p: Vec<[f64; 3]> = Vec::new();
+            for (k, &m) in mask.iter().enumerate() {
+                if m {
+                    p.push([(k % 4) as f64, ((k / 4) % 4) as f64, (k / 16) as f64]);
+                }
+            }
+            for &(z, t) in &sphere {
+                let s = (1.0 - z * z).sqrt();
+                p.push([1.5 + 2.0 * s * t.cos(), 1.5 + 2.0 * s * t.sin(), 1.5 + 2.0 * z]);
+            }
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            for _ in 0..(seed % 20) {
+                p.push([rng.random_range(0.0..3.0), rng.random_range(0.0..3.0), rng.random_range(0.0..3.0)]);
+            }
+            let v: Vec<parry3d_f64::math::Vector> = p.iter().map(|q| parry3d_f64::math::Vector::new(q[0], q[1], q[2])).collect();
+            let Ok((hv, hi)) = parry3d_f64::transformation::try_convex_hull(&v) else {
+                return Ok(());
+            };
+            let hull: f64 = hi
+                .iter()
+                .map(|f| {
+                    let [a, b, c] = f.map(|i| hv[i as usize]);
+                    a.dot(b.cross(c)) / 6.0
+                })
+                .sum::<f64>()
+                .abs();
+            if hull < 1e-9 {
+                return Ok(()); // coplanar set
+            }
+            let t = delaunay(&p).unwrap();
+            let vol = check(&p, &t);
+            // Two sums of O(100) terms of O(1): rounding ~1e-14.
+            proptest::prop_assert!((vol - hull).abs() < 1e-11 * hull.max(1.0), "{} vs {}", vol, hull);
+        }
+    }
+
     #[test]
     fn bad_input() {
         assert!(delaunay(&[[0.0; 3]; 3]).is_err());
