@@ -37,3 +37,38 @@ pub enum Error {
         what: String,
     },
 }
+
+/// The shared root finder's failures, in this crate's terms: a missing sign change or a
+/// non-finite function value means no root where one was sought ([`Error::NoRoot`]).
+impl From<elastocap_special::Error> for Error {
+    fn from(e: elastocap_special::Error) -> Self {
+        use elastocap_special::Error as S;
+        match e {
+            S::InvalidParameter {
+                name,
+                value,
+                allowed,
+            } => Error::InvalidParameter {
+                name,
+                value,
+                allowed,
+            },
+            S::NotConverged {
+                iterations,
+                residual,
+            } => Error::NotConverged {
+                iterations,
+                residual,
+            },
+            S::NoBracket { a, b, fa, fb } => Error::NoRoot {
+                what: format!("sign change in [{a:e}, {b:e}] (f = {fa:e}, {fb:e})"),
+            },
+            S::NonFinite { x, fx } => Error::NoRoot {
+                what: format!("f is not finite at x = {x:e} (f = {fx})"),
+            },
+            other => Error::NoRoot {
+                what: other.to_string(),
+            },
+        }
+    }
+}

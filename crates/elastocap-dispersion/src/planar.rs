@@ -21,6 +21,7 @@
 //! complex square root is ever taken. The full determinant of the boundary conditions is
 //! $(a-1)f(a)$: the factor $a - 1$ is the trivial $\omega = 0$ root, divided out here.
 
+use elastocap_special::roots::BrentOptions;
 use num_complex::Complex64;
 
 use crate::Error;
@@ -28,7 +29,6 @@ use crate::Error;
 mod bulk;
 mod compressible;
 mod region;
-mod roots;
 mod viscous;
 
 pub use bulk::{BulkDispersion, bulk_critical_point, gamma_coefficient as bulk_gamma_coefficient};
@@ -354,7 +354,7 @@ impl Params {
         // f(-1) = -4 < 0 and f(0) = p - 1: for p > 1 a real root lies in (-1, 0); deflate it.
         let f = |a: f64| ((a + 1.0) * a + 3.0 + p) * a + p - 1.0;
         let hi = if p > 1.0 { 0.0 } else { 10.0 + p.abs() };
-        let (r, _) = roots::brent(|a| Ok(f(a)), -1.0, hi, 1e-16, 0.0)?;
+        let r = elastocap_special::roots::brent(f, -1.0, hi, BrentOptions::new(1e-16, 0.0))?.x;
         // a^3 + a^2 + (3+p) a + (p-1) = (a - r)(a^2 + b a + c)
         let b = 1.0 + r;
         let c = 3.0 + p + r * b;

@@ -64,9 +64,10 @@ mod roots;
 pub use compressible::{
     MAX_L_COMPRESSIBLE, compressible_critical_tension, compressible_mode, compressible_relation,
 };
+use elastocap_special::roots::{BrentOptions, try_brent_with_ends};
 pub use eval::Form;
 use eval::{Consts, critical_tension_unchecked, d_hat, h_s1, k0, tension_of};
-use roots::{Tol, brent, edges};
+use roots::edges;
 
 /// Default relative tolerance of the root finders (on $\tilde\omega_R^2$).
 pub const DEFAULT_TOL: f64 = 1e-12;
@@ -363,12 +364,12 @@ fn solve_s1(k: &Consts, gamma_eff: f64, opts: &SolveOptions) -> Result<Mode, Err
             return Ok(finish(x, 0, fx.abs() / scale, p1));
         }
     }
-    let tol = Tol {
-        rel: opts.tol,
-        abs: f64::MIN_POSITIVE,
+    let tol = BrentOptions {
+        rel_tol: opts.tol,
+        abs_tol: f64::MIN_POSITIVE,
         max_iter: opts.max_iter,
     };
-    let r = brent(h, (a, fa), (b, fb), tol)?;
+    let r = try_brent_with_ends(h, (a, fa), (b, fb), tol)?;
     let (hv, scale) = h_s1(k, r.x, delta, form)?;
     let residual = if scale > 0.0 { hv.abs() / scale } else { 0.0 };
     Ok(finish(r.x, r.iterations, residual, p1))
@@ -379,12 +380,12 @@ fn solve_higher(k: &Consts, s: u32, gamma_eff: f64, opts: &SolveOptions) -> Resu
     let p = edges(k, s as usize, form, opts.max_iter)?;
     let (a, b) = (p[s as usize - 2], p[s as usize - 1]);
     let f = |x: f64| d_hat(k, x, gamma_eff, form);
-    let tol = Tol {
-        rel: opts.tol,
-        abs: 0.0,
+    let tol = BrentOptions {
+        rel_tol: opts.tol,
+        abs_tol: 0.0,
         max_iter: opts.max_iter,
     };
-    let r = brent(f, (a, f(a)?), (b, f(b)?), tol)?;
+    let r = try_brent_with_ends(f, (a, f(a)?), (b, f(b)?), tol)?;
     Ok(Mode {
         l: k.l,
         s,

@@ -22,4 +22,24 @@ pub enum Error {
         /// Residual at the last iteration.
         residual: f64,
     },
+    /// A bracketing root finder got an interval whose ends do not differ in sign.
+    #[error("no sign change on [{a:e}, {b:e}]: f = {fa:e}, {fb:e}")]
+    NoBracket {
+        /// One end.
+        a: f64,
+        /// The other end.
+        b: f64,
+        /// `f(a)`.
+        fa: f64,
+        /// `f(b)`.
+        fb: f64,
+    },
+    /// The function given to an iterative solver returned NaN or ±∞.
+    #[error("function not finite at x = {x:e}: f = {fx}")]
+    NonFinite {
+        /// Where it was evaluated.
+        x: f64,
+        /// What it returned.
+        fx: f64,
+    },
 }

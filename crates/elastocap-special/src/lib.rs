@@ -8,6 +8,8 @@
 //! * [`asin_sqrt_ratio`], [`atanh_sqrt_ratio`] and their Taylor coefficients: the
 //!   removable-singularity-safe pieces of Eq. (AEllipsoid) and Eq. (Fbend).
 //! * [`GaussLegendre`] quadrature and [`real_spherical_harmonic`].
+//! * [`roots::brent`]: Brent's bracketing root finder with typed errors, used by the dispersion
+//!   solvers.
 //!
 //! Everything is re-exported at the crate root; the modules document the numerical regimes
 //! ([`bessel`]: which method serves which `(l, z)`; [`hyp`]: `₀F₁` and its relation to `j_l`;
@@ -23,6 +25,7 @@ mod error;
 pub mod harmonics;
 pub mod hyp;
 pub mod quadrature;
+pub mod roots;
 mod scale;
 
 pub use bessel::{

@@ -2,9 +2,9 @@
 
 use num_complex::Complex64;
 
-use super::roots::brent;
 use super::{Tension, check_nonneg, check_positive, check_tol, critical_point_for, cubic_q_root};
 use crate::Error;
+use elastocap_special::roots::{BrentOptions, try_brent};
 
 /// A compressible half-space of longitudinal-to-shear modulus ratio $m = M/\mu$ (units of Eq. (nondim1)).
 ///
@@ -109,7 +109,13 @@ impl Compressible {
                 });
             }
         }
-        let (w, _) = brent(|w| Ok(reduced(w, p, self.m)), lo, 1.0, self.tol, 0.0)?;
+        let w = try_brent(
+            |w| Ok::<_, Error>(reduced(w, p, self.m)),
+            lo,
+            1.0,
+            BrentOptions::new(self.tol, 0.0),
+        )?
+        .x;
         Ok(q_gamma * q_gamma * w)
     }
 

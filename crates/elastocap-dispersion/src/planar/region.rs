@@ -8,7 +8,8 @@
 //! the interval $\tilde\kappa_u(\tilde q) < \tilde\kappa < \tilde\kappa_b(\tilde q)$ between the static
 //! curve and the curve $B = 0$.
 
-use super::roots::brent;
+use elastocap_special::roots::{BrentOptions, try_brent};
+
 use super::{
     Params, check_nonneg, check_positive, critical_point, static_p, unstable_band, w_derivs,
 };
@@ -16,6 +17,10 @@ use crate::Error;
 
 /// Tolerance of the nested Brent searches of the region boundary (relative, in q̃ and κ̃).
 const REGION_TOL: f64 = 1e-14;
+
+fn region_tol() -> BrentOptions {
+    BrentOptions::new(REGION_TOL, 0.0)
+}
 
 /// $\tilde\kappa_u(\tilde q) = (\tilde q + p_0)/\tilde q^3 = (\tilde q - 2)/\tilde q^3$: the active half-space is
 /// unstable at $\tilde q$ iff $\tilde\kappa < \tilde\kappa_u$ (Eq. (zeros) solved for κ̃). Its maximum over
@@ -77,7 +82,7 @@ pub fn neg_group_velocity_kappa(q_gamma: f64) -> Result<Option<f64>, Error> {
     }
     // B → 2 at the leaky edge (W → 1, W' → 0); stay just inside it.
     let hi = leaky_kappa(q_gamma) * (1.0 - 1e-9);
-    let (k, _) = brent(|k| b_fn(q_gamma, k), lo, hi, REGION_TOL, 0.0)?;
+    let k = try_brent(|k| b_fn(q_gamma, k), lo, hi, region_tol())?.x;
     Ok(Some(k))
 }
 
@@ -97,7 +102,7 @@ pub fn neg_group_velocity_band(kappa_gamma: f64) -> Result<Option<(f64, f64)>, E
     // B(1, κ̃) > 0 for all κ̃ ≥ 0: q̃ = 1 lies below the onset.
     let q_left = 1.0;
     if let Some((q1, _)) = unstable_band(k)? {
-        let (qa, _) = brent(|q| b_fn(q, k), q_left, q1, REGION_TOL, 0.0)?;
+        let qa = try_brent(|q| b_fn(q, k), q_left, q1, region_tol())?.x;
         return Ok(Some((qa, q1)));
     }
     let reg = neg_group_velocity_region()?;
@@ -105,8 +110,8 @@ pub fn neg_group_velocity_band(kappa_gamma: f64) -> Result<Option<(f64, f64)>, E
         return Ok(None);
     }
     let qt = reg.q_at_kappa_max;
-    let (qa, _) = brent(|q| b_fn(q, k), q_left, qt, REGION_TOL, 0.0)?;
-    let (qb, _) = brent(|q| b_fn(q, k), qt, critical_point().0, REGION_TOL, 0.0)?;
+    let qa = try_brent(|q| b_fn(q, k), q_left, qt, region_tol())?.x;
+    let qb = try_brent(|q| b_fn(q, k), qt, critical_point().0, region_tol())?.x;
     Ok(Some((qa, qb)))
 }
 
@@ -137,7 +142,7 @@ pub struct NegGroupVelocityRegion {
 /// ```
 pub fn neg_group_velocity_region() -> Result<NegGroupVelocityRegion, Error> {
     let (q_star, _) = critical_point();
-    let (q_onset, _) = brent(|q| b_fn(q, 0.0), 1.0, -static_p(), REGION_TOL, 0.0)?;
+    let q_onset = try_brent(|q| b_fn(q, 0.0), 1.0, -static_p(), region_tol())?.x;
     // κ̃_b(q̃) rises from 0 at the onset to its maximum and falls to κ̃* at q̃*; its slope has the sign
     // of −∂B/∂q̃ (∂B/∂κ̃ > 0).
     let slope = |q: f64| -> Result<f64, Error> {
@@ -148,7 +153,7 @@ pub fn neg_group_velocity_region() -> Result<NegGroupVelocityRegion, Error> {
     };
     let lo = q_onset * (1.0 + 1e-6);
     let hi = q_star * (1.0 - 1e-6);
-    let (qt, _) = brent(slope, lo, hi, 1e-13, 0.0)?;
+    let qt = try_brent(slope, lo, hi, BrentOptions::new(1e-13, 0.0))?.x;
     let kappa_max = neg_group_velocity_kappa(qt)?.ok_or_else(|| Error::NoRoot {
         what: "negative-group-velocity tip".into(),
     })?;

@@ -24,9 +24,9 @@
 
 use elastocap_special::hyp0f1;
 
-use super::roots::{Tol, brent};
 use super::{Mode, SolveOptions, check_finite, check_l, omega_of};
 use crate::Error;
+use elastocap_special::roots::{BrentOptions, try_brent_with_ends};
 
 /// Largest polar number of the compressible relation (its ₀F₁ values are not rescaled).
 pub const MAX_L_COMPRESSIBLE: u32 = 200;
@@ -191,9 +191,9 @@ pub fn compressible_mode(
             })
         }
     };
-    let tol = Tol {
-        rel: opts.tol,
-        abs: f64::MIN_POSITIVE,
+    let tol = BrentOptions {
+        rel_tol: opts.tol,
+        abs_tol: f64::MIN_POSITIVE,
         max_iter: opts.max_iter,
     };
     let f0 = f(0.0)?;
@@ -246,7 +246,7 @@ pub fn compressible_mode(
             }
         }
     };
-    let r = brent(f, (a, fa), (b, fb), tol)?;
+    let r = try_brent_with_ends(f, (a, fa), (b, fb), tol)?;
     let scale = f0.abs().max(r.fx.abs()).max(f64::MIN_POSITIVE);
     Ok(Mode {
         l,
