@@ -1,6 +1,21 @@
 //! Nonlinear shape energies of active elastocapillary ellipsoids (Results, "Nonlinear Elasticity and
 //! Universality"; Methods, "Nonlinear theory", "Degenerate material nonlinearity: the Gent model",
 //! "Feature sharpening").
+//!
+//! # Ellipsoid energies
+//! - [`StrainEnergy`]: incompressible strain-energy densities over μ in the invariants and
+//!   principal stretches of a uniaxial stretch ([`NeoHookean`], [`MooneyRivlin`], [`Gent`]; any
+//!   other model plugs in by implementing the trait).
+//! - [`Ellipsoid`] (and the contract's [`MooneyRivlinEllipsoid`], [`GentEllipsoid`]):
+//!   $\tilde F(\lambda) = F/(\mu R^3) = \frac{4\pi}{3}W(\lambda) + \tilde\gamma_R\tilde A(\lambda_0\lambda)
+//!   + \tilde\kappa_R\tilde F_\mathrm{bend}(\lambda_0\lambda)$ (Methods normalisation, Eqs. Fel,
+//!   AEllipsoid, Fbend); the stress-free body is an ellipsoid of stretch λ₀, elasticity sees λ,
+//!   area and bending the current shape λ₀λ.
+//! - Exact derivatives and Taylor coefficients through [`Tps`] (truncated power series);
+//!   [`Landau`] coefficients of Eq. LandauFreeEnergy; [`critical_point`] ($A_2 = A_3 = 0$) for
+//!   Mooney–Rivlin, [`gent_critical_point`], [`critical_point_along`] for any family.
+//! - [`MinimaReport`]: every local minimum on $[\lambda_{lo}, \lambda_{hi}]$, classified as
+//!   [`Shape`]; [`phase_grid`] and [`transition_lines`] for phase diagrams.
 #![warn(missing_docs)]
 
 mod critical;
