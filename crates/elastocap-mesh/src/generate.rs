@@ -1,16 +1,20 @@
 //! Disordered point sets in a convex solid and their tetrahedral mesh.
 //!
-//! 1. Boundary: fixed points on sharp features, then dart throwing of uniform boundary samples
-//!    and a few repulsion sweeps, each followed by projection back onto the true boundary.
+//! 1. Boundary: fixed points on sharp features (corners, edges, rims) and rings on the lateral
+//!    surfaces of axisymmetric solids, then dart throwing of uniform samples on the rest and a
+//!    few repulsion sweeps, each followed by projection back onto the true boundary.
 //! 2. Interior: Bridson's Poisson-disk sampling seeded from the boundary points, keeping away
 //!    from the boundary.
 //! 3. Optimal-Delaunay-triangulation (ODT) smoothing of interior points: each moves to the
 //!    volume-weighted mean of its cells' circumcentres, re-triangulating after every sweep.
-//! 4. Sliver removal by random perturbation of a sliver's interior vertices, kept only where
-//!    the worst dihedral angle around the vertex improves.
+//! 4. Sliver removal: one free vertex of every cell with a dihedral angle outside
+//!    [15°, 155°] is lifted off the opposite face (or moved at random, boundary points along the
+//!    boundary); moves that worsen the cells around the vertex are undone, and the best
+//!    configuration seen is kept. Flat cells of boundary points only are peeled off.
 //!
 //! The Delaunay tetrahedralisation of points of a convex set fills their convex hull, so
-//! every cell lies in the solid and the boundary triangles are the hull of the boundary points.
+//! every cell lies in the solid and the boundary triangles are the hull of the boundary points
+//! (up to the peeled flat cells).
 
 use crate::delaunay::delaunay;
 use crate::mesh::{TetMesh, dot, norm, sub};
@@ -22,8 +26,9 @@ use rand_chacha::ChaCha8Rng;
 /// The largest mesh we agree to build (estimated vertices); about 1 GB of working memory.
 pub const MAX_VERTICES: usize = 5_000_000;
 
-/// Volume per interior vertex in units of a³, chosen so that the mean edge length comes out at
-/// the target a after smoothing (measured: see the edge-length test).
+/// Volume per interior vertex in units of a³, for the size estimate that guards against absurd
+/// requests (measured: 0.65 a³ for the unit ball at a = 0.05; the density itself is set by
+/// [`POISSON_RADIUS`], calibrated so the mean edge is a, see the edge-length test).
 const VOLUME_PER_VERTEX: f64 = 0.62;
 /// Poisson-disk radius of interior points in units of a (sets the density before smoothing).
 const POISSON_RADIUS: f64 = 0.70;
@@ -562,19 +567,13 @@ fn boundary_points(
     let mut kept = Vec::with_capacity(pts.len());
     for (i, &p) in pts.iter().enumerate() {
         let mut ok = true;
-        grid.near(p, |j| {
-            ok &= dist2(p, kept_at(&kept, j)) >= (0.5 * h) * (0.5 * h)
-        });
+        grid.near(p, |j| ok &= dist2(p, kept[j]) >= (0.5 * h) * (0.5 * h));
         if ok || i < nf {
             grid.insert(kept.len(), p);
             kept.push(p);
         }
     }
     (kept, nf)
-}
-
-fn kept_at(kept: &[[f64; 3]], j: usize) -> [f64; 3] {
-    kept[j]
 }
 
 /// Bridson's Poisson-disk sampling of the interior, seeded from the boundary points.
