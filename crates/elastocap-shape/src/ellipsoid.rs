@@ -218,7 +218,7 @@ impl<M: StrainEnergy> Ellipsoid<M> {
             .collect())
     }
 
-    /// All local minima with energies, shapes and the global minimum (see [`crate::minima`]).
+    /// All local minima with energies, shapes and the global minimum (see [`crate::MinimaReport`]).
     pub fn minima(&self, opts: &crate::MinimaOptions) -> Result<crate::MinimaReport, Error> {
         self.validate()?;
         crate::minimize::minima(self, opts)
@@ -230,7 +230,7 @@ impl<M: StrainEnergy> Ellipsoid<M> {
 /// + \frac{\tilde\alpha}{2}\left(\frac{1}{\lambda^2}+2\lambda\right)\right]
 /// + \tilde\gamma_R \tilde A(\lambda_0\lambda) + \tilde\kappa_R\tilde F_\mathrm{bend}(\lambda_0\lambda).$$
 ///
-/// `alpha` $= \tilde\alpha \in [0,1]$, `kappa_r` $\ge 0$, `gamma_r` finite, `lambda0` $> 0$.
+/// `alpha` $= \tilde\alpha \in [0, 1]$, `kappa_r` $\ge 0$, `gamma_r` finite, `lambda0` $> 0$.
 ///
 /// ```
 /// use elastocap_shape::MooneyRivlinEllipsoid;
