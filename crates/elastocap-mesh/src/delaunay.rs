@@ -31,6 +31,9 @@ struct Tri {
     v: Vec<[u32; 4]>,
     n: Vec<[u32; 4]>,
     alive: Vec<bool>,
+    /// `p + 1` when the cell was found not in conflict with point `p`: a cell next to several
+    /// cavity cells is tested once.
+    tested: Vec<u32>,
     free: Vec<u32>,
     rng: u64,
 }
@@ -170,6 +173,7 @@ fn delaunay_ordered(
         v: vec![first],
         n: vec![[NONE; 4]],
         alive: vec![true],
+        tested: vec![0],
         free: Vec::new(),
         rng: 0x9E37_79B9_7F4A_7C15,
     };
@@ -313,10 +317,11 @@ impl Tri {
                 }
                 let v = self.v[nb as usize];
                 let vi = [v[0] as usize, v[1] as usize, v[2] as usize, v[3] as usize];
-                if in_sphere_sos(&self.pts, vi, p as usize) {
+                if self.tested[nb as usize] != p + 1 && in_sphere_sos(&self.pts, vi, p as usize) {
                     self.alive[nb as usize] = false;
                     cavity.push(nb);
                 } else {
+                    self.tested[nb as usize] = p + 1;
                     let outer_face = (0..4).find(|&j| self.n[nb as usize][j] == c).unwrap_or(0);
                     boundary.push(Face {
                         v: self.v[c as usize],
@@ -329,7 +334,7 @@ impl Tri {
         }
         // Star the cavity from p: one new cell per boundary face.
         links.clear();
-        let mut reuse = cavity.clone();
+        let mut reuse = std::mem::take(cavity);
         let mut created = NONE;
         for f in boundary.iter() {
             let (mut v, k, outer) = (f.v, f.k, f.outer);
@@ -353,6 +358,7 @@ impl Tri {
                 self.v.push([0; 4]);
                 self.n.push([NONE; 4]);
                 self.alive.push(false);
+                self.tested.push(0);
                 (self.v.len() - 1) as u32
             };
             self.v[id as usize] = v;
@@ -388,7 +394,8 @@ impl Tri {
                 what: format!("cavity of point {p} is not a ball"),
             });
         }
-        self.free.extend(reuse);
+        self.free.extend(reuse.drain(..));
+        *cavity = reuse;
         Ok(created)
     }
 }
