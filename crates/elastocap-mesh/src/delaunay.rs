@@ -394,7 +394,7 @@ impl Tri {
                 what: format!("cavity of point {p} is not a ball"),
             });
         }
-        self.free.extend(reuse.drain(..));
+        self.free.append(&mut reuse);
         *cavity = reuse;
         Ok(created)
     }
