@@ -97,7 +97,7 @@ fn minimiser_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             "tol",
             tol,
             err_of(&o)?,
-            "max |λ − λ_ref| over 6 bodies (ref: tol 1e-15, grid 1600); ∞ if a minimum is missed",
+            "max abs(λ − λ_ref) over 6 bodies (ref: tol 1e-15, grid 1600); ∞ if a minimum is missed",
             time_of(&o),
             "grid 400, λ ∈ [0.02, 50]; per body",
         ));
@@ -112,7 +112,7 @@ fn minimiser_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             "grid",
             grid as f64,
             err_of(&o)?,
-            "max |λ − λ_ref| over 6 bodies; ∞ if a minimum is missed",
+            "max abs(λ − λ_ref) over 6 bodies; ∞ if a minimum is missed",
             time_of(&o),
             "tol 1e-14; per body",
         ));
@@ -176,7 +176,7 @@ fn tracer_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             "max_step",
             max_step,
             worst,
-            "max |γ̃(α̃) − γ̃_exact| of the linearly interpolated worm–pancake line, α̃ ∈ [0.47, 0.55]",
+            "max abs(γ̃(α̃) − γ̃_exact) of the linearly interpolated worm–pancake line, α̃ ∈ [0.47, 0.55]",
             secs,
             "all lines of Fig. 3b (κ̃_R = 0.3), seeds 8 × 40, per run",
         ));
@@ -207,7 +207,7 @@ fn tracer_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             "tol",
             tol,
             worst,
-            "max |γ̃ − γ̃_exact| at the traced points of the worm–pancake line",
+            "max abs(γ̃ − γ̃_exact) at the traced points of the worm–pancake line",
             secs,
             "max_step 0.01, per run",
         ));
@@ -255,7 +255,7 @@ fn grid_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             differ as f64 / g.phases.len() as f64,
             "fraction of cells whose global phase differs from a grid-1600 run",
             secs,
-            "Fig. 3b window α̃ ∈ [0, 1], |γ̃_R| ∈ [2.5, 5], κ̃_R = 0.3; per diagram",
+            "Fig. 3b window α̃ ∈ [0, 1], γ̃_R ∈ [−5, −2.5], κ̃_R = 0.3; per diagram",
         ));
     }
     Ok(rows)
