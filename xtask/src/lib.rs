@@ -168,10 +168,12 @@ fn reproduce(names: &[String], quick: bool, out: &Path, progress: bool) -> anyho
             }
         }
     }
-    println!("\n{:<22} {:<14} {:>10}  files", "scene", "figure", "time");
+    let wn = summary.iter().map(|s| s.0.len()).max().unwrap_or(5).max(5);
+    let wf = summary.iter().map(|s| s.1.chars().count()).max().unwrap_or(6).max(6);
+    println!("\n{:<wn$} {:<wf$} {:>10}  files", "scene", "figure", "time");
     for (name, fig, time, files) in &summary {
         let files: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
-        println!("{name:<22} {fig:<14} {time:>10}  {}", files.join(" "));
+        println!("{name:<wn$} {fig:<wf$} {time:>10}  {}", files.join(" "));
     }
     if failures > 0 {
         bail!("{failures} scene(s) failed");
