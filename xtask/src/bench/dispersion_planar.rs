@@ -4,7 +4,6 @@ use super::super::{BenchOpts, Row, time_per_call};
 use elastocap_dispersion::planar::{self, Compressible, Params, Tension, Viscous};
 use num_complex::Complex64;
 use std::path::Path;
-use std::process::Command;
 
 const FIG2F_KAPPAS: [f64; 5] = [0.1, 0.045, 1.0 / 27.0, 0.03, 0.02];
 const Q_MAX: f64 = 5.0;
@@ -243,39 +242,11 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
 
 /// Runs scripts/bench/scipy_planar.py in target/bench-venv (created on demand).
 fn scipy_fig2f(n: usize, ours: &[(f64, f64, Complex64)]) -> anyhow::Result<Row> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let venv = root.join("target/bench-venv");
-    let py = venv.join("bin/python");
-    if !py.exists() {
-        let ok = Command::new("python3")
-            .arg("-m")
-            .arg("venv")
-            .arg(&venv)
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "python3 -m venv failed");
-    }
-    let has = Command::new(&py)
-        .args(["-c", "import scipy, numpy"])
-        .status()?
-        .success();
-    if !has {
-        let ok = Command::new(&py)
-            .args(["-m", "pip", "install", "-q", "scipy", "numpy"])
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "pip install scipy numpy failed");
-    }
-    let out = Command::new(&py)
-        .arg(root.join("scripts/bench/scipy_planar.py"))
-        .arg(n.to_string())
-        .output()?;
-    anyhow::ensure!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+    let v = crate::bench::python::run_json(
+        crate::bench::python::SCIPY,
+        "scripts/bench/scipy_planar.py",
+        &[n.to_string()],
+    )?;
     let seconds = v["seconds"].as_f64().unwrap_or(f64::NAN);
     let pts = v["points"].as_array().cloned().unwrap_or_default();
     // compare point by point on the same (κ̃, q̃); ω̃² relative to q̃² (ω̃ itself vanishes at q̃*)

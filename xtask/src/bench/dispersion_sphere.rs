@@ -4,8 +4,6 @@
 
 use super::super::{BenchOpts, Row, time_per_call};
 use elastocap_dispersion::sphere::{self, Droplet, Form, SolveOptions};
-use std::path::Path;
-use std::process::Command;
 
 const REFERENCE: &str =
     include_str!("../../../crates/elastocap-dispersion/data/sphere-reference.json");
@@ -316,38 +314,11 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
 
 /// Runs scripts/bench/scipy_sphere.py in target/bench-venv (created on demand).
 fn scipy_job(ours: &[(f64, u32, f64, f64)]) -> anyhow::Result<Vec<Row>> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let venv = root.join("target/bench-venv");
-    let py = venv.join("bin/python");
-    if !py.exists() {
-        let ok = Command::new("python3")
-            .arg("-m")
-            .arg("venv")
-            .arg(&venv)
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "python3 -m venv failed");
-    }
-    let has = Command::new(&py)
-        .args(["-c", "import scipy, numpy"])
-        .status()?
-        .success();
-    if !has {
-        let ok = Command::new(&py)
-            .args(["-m", "pip", "install", "-q", "scipy", "numpy"])
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "pip install scipy numpy failed");
-    }
-    let out = Command::new(&py)
-        .arg(root.join("scripts/bench/scipy_sphere.py"))
-        .output()?;
-    anyhow::ensure!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+    let v = crate::bench::python::run_json(
+        crate::bench::python::SCIPY,
+        "scripts/bench/scipy_sphere.py",
+        &[],
+    )?;
     let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     let pts = v["fig2c"].as_array().cloned().unwrap_or_default();
     let (mut err, mut err_at) = (0.0f64, 0.0f64);

@@ -76,3 +76,77 @@ pub fn time_per_call<T>(budget: f64, mut f: impl FnMut() -> T) -> f64 {
     samples.sort_by(f64::total_cmp);
     samples[2]
 }
+
+/// The Python comparison runs (`--python`): one venv under `target/bench-venv`, created on demand.
+pub mod python {
+    use std::path::{Path, PathBuf};
+    use std::process::Command;
+
+    /// The workspace root (scripts are given relative to it).
+    pub fn root() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+    }
+
+    /// The venv's interpreter, after creating the venv (`python3 -m venv`) if missing and
+    /// pip-installing every `(pip name, import name)` pair whose import fails.
+    pub fn venv_python(packages: &[(&str, &str)]) -> anyhow::Result<PathBuf> {
+        let venv = root().join("target/bench-venv");
+        let py = venv.join("bin/python");
+        if !py.exists() {
+            let ok = Command::new("python3")
+                .arg("-m")
+                .arg("venv")
+                .arg(&venv)
+                .status()?
+                .success();
+            anyhow::ensure!(ok, "python3 -m venv failed");
+        }
+        let imports: Vec<&str> = packages.iter().map(|p| p.1).collect();
+        let has = Command::new(&py)
+            .args(["-c", &format!("import {}", imports.join(", "))])
+            .status()?
+            .success();
+        if !has {
+            let pips: Vec<&str> = packages.iter().map(|p| p.0).collect();
+            let ok = Command::new(&py)
+                .args(["-m", "pip", "install", "-q"])
+                .args(&pips)
+                .status()?
+                .success();
+            anyhow::ensure!(ok, "pip install {} failed", pips.join(" "));
+        }
+        Ok(py)
+    }
+
+    /// Runs `script` (relative to the workspace root) with `args` in the venv holding
+    /// `packages` (see [`venv_python`]); its stdout, or an error carrying its stderr.
+    pub fn run_script(
+        packages: &[(&str, &str)],
+        script: &str,
+        args: &[String],
+    ) -> anyhow::Result<String> {
+        let py = venv_python(packages)?;
+        let out = Command::new(&py)
+            .arg(root().join(script))
+            .args(args)
+            .output()?;
+        anyhow::ensure!(
+            out.status.success(),
+            "{script}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+    }
+
+    /// [`run_script`] for a script that prints one JSON document.
+    pub fn run_json(
+        packages: &[(&str, &str)],
+        script: &str,
+        args: &[String],
+    ) -> anyhow::Result<serde_json::Value> {
+        Ok(serde_json::from_str(&run_script(packages, script, args)?)?)
+    }
+
+    /// SciPy and NumPy, what most comparison scripts need.
+    pub const SCIPY: &[(&str, &str)] = &[("scipy", "scipy"), ("numpy", "numpy")];
+}

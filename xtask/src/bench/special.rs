@@ -4,19 +4,15 @@
 //! inputs through the crate's `vs_amos` example, and with `--python` SciPy's
 //! `scipy.special.spherical_jn` (scripts/bench/scipy_spherical_jn.py).
 
+use super::python::root;
 use super::{BenchOpts, Row, time_per_call};
 use elastocap_special as sp;
 use num_complex::Complex64;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Same "away from zeros" filter as the crate's tests (relative condition number of the point).
 const COND_AWAY_FROM_ZERO: f64 = 2e3;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 fn row(method: &str, knob: &str, kv: f64, error: f64, kind: &str, s: f64, note: &str) -> Row {
     Row {
@@ -457,39 +453,13 @@ fn amos_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
 
 /// Runs scripts/bench/scipy_spherical_jn.py in target/bench-venv (created on demand).
 fn scipy_rows() -> anyhow::Result<Vec<Row>> {
-    let root = root();
-    let venv = root.join("target/bench-venv");
-    let py = venv.join("bin/python");
-    if !py.exists() {
-        let ok = Command::new("python3")
-            .arg("-m")
-            .arg("venv")
-            .arg(&venv)
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "python3 -m venv failed");
-    }
-    let has = Command::new(&py)
-        .args(["-c", "import scipy, numpy"])
-        .status()?
-        .success();
-    if !has {
-        let ok = Command::new(&py)
-            .args(["-m", "pip", "install", "-q", "scipy", "numpy"])
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "pip install scipy numpy failed");
-    }
-    let out = Command::new(&py)
-        .arg(root.join("scripts/bench/scipy_spherical_jn.py"))
-        .output()?;
-    anyhow::ensure!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = super::python::run_script(
+        super::python::SCIPY,
+        "scripts/bench/scipy_spherical_jn.py",
+        &[],
+    )?;
     let mut rows = vec![];
-    for line in String::from_utf8_lossy(&out.stdout).lines() {
+    for line in out.lines() {
         let v: Value = serde_json::from_str(line)?;
         rows.push(row(
             &format!(
