@@ -237,7 +237,7 @@ pub fn mesh_solid_with(
     // round. The best configuration seen is kept, since moves also change cells around.
     let mut base: Vec<Option<([f64; 3], f64)>> = vec![None; pts.len()];
     for _ in 0..opts.sliver_rounds {
-        for i in n_fixed..pts.len() {
+        for i in 0..pts.len() {
             if let Some((b, wb)) = base[i] {
                 if w[i] < wb {
                     pts[i] = b;
@@ -253,6 +253,9 @@ pub fn mesh_solid_with(
                 let mut inner: Vec<usize> = (0..4).filter(|&k| t[k] >= ns).collect();
                 if inner.is_empty() {
                     inner = (0..4).filter(|&k| t[k] >= n_fixed).collect();
+                }
+                if inner.is_empty() {
+                    inner = (0..4).collect();
                 }
                 if inner.is_empty() {
                     return None;
@@ -272,6 +275,13 @@ pub fn mesh_solid_with(
         }
         rounds += 1;
         for &(i, n) in &chosen {
+            if i < n_fixed {
+                if let Some(q) = solid.slide_feature(pts[i], h, &mut rng) {
+                    base[i] = Some((pts[i], w[i]));
+                    pts[i] = q;
+                }
+                continue;
+            }
             if i < ns {
                 // A free boundary point slides along the boundary.
                 for _ in 0..8 {

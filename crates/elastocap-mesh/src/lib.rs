@@ -50,7 +50,8 @@ pub use generate::{
     MAX_VERTICES, MeshOptions, MeshReport, ball, estimate_vertices, mesh_solid, mesh_solid_with,
 };
 pub use quality::{
-    EdgeStats, Quality, SLIVER_DIHEDRAL_DEG, dihedral_angles, min_dihedral_angle, radius_ratio,
+    EdgeStats, Quality, SLIVER_DIHEDRAL_DEG, dihedral_angles, dihedral_extremes,
+    min_dihedral_angle, radius_ratio,
 };
 
 use std::path::PathBuf;

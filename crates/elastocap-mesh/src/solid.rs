@@ -379,12 +379,40 @@ impl Solid {
             } else {
                 -half_height + 2.0 * half_height * s
             };
+            if k == 0 || k == n {
+                // Disk centre: a small disk would otherwise be spanned by rim points only (long
+                // thin triangles over flat cells); on a large one it seeds the dart throwing.
+                out.push([0.0, y, 0.0]);
+            }
             let m = ((2.0 * PI * r / h).round() as usize).max(3);
             let phase = rng.random::<f64>() * 2.0 * PI;
             for j in 0..m {
                 let t = phase + 2.0 * PI * j as f64 / m as f64;
                 out.push([r * t.cos(), y, r * t.sin()]);
             }
+        }
+    }
+
+    /// A fixed feature point moved along its feature, for sliver removal: points on the rims
+    /// and rings of axisymmetric solids turn about the axis by up to ±`h`/4 of arc (they stay on
+    /// their circle); corners, cuboid edges and the apex stay (`None`).
+    pub(crate) fn slide_feature(
+        &self,
+        p: [f64; 3],
+        h: f64,
+        rng: &mut impl Rng,
+    ) -> Option<[f64; 3]> {
+        match self {
+            Solid::Cylinder { .. } | Solid::Cone { .. } | Solid::TruncatedCone { .. } => {
+                let r = p[0].hypot(p[2]);
+                if r < 1e-9 * h {
+                    return None;
+                }
+                let t = (0.25 * h / r) * rng.random_range(-1.0..1.0);
+                let (s, c) = t.sin_cos();
+                Some([c * p[0] - s * p[2], p[1], s * p[0] + c * p[2]])
+            }
+            _ => None,
         }
     }
 
