@@ -27,6 +27,19 @@ fn row(method: &str, knob: &str, kv: f64, error: f64, kind: &str, s: f64, note: 
     }
 }
 
+/// Max of `err` over `pts`, and the time per point of `eval` over all of them (summed, so the
+/// calls are not optimised away).
+fn sweep<P>(
+    budget: f64,
+    pts: &[P],
+    err: impl Fn(&P) -> f64,
+    eval: impl Fn(&P) -> f64,
+) -> (f64, f64) {
+    let e = pts.iter().map(&err).fold(0.0, f64::max);
+    let t = time_per_call(budget, || pts.iter().map(&eval).sum::<f64>()) / pts.len().max(1) as f64;
+    (e, t)
+}
+
 fn num(v: &Value) -> f64 {
     match v {
         Value::String(s) => s.parse().unwrap_or(f64::NAN),
@@ -75,15 +88,12 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     let kind = "max rel err vs mpmath (away from zeros)";
     for reg in REGIMES {
         let p: Vec<_> = pts.iter().filter(|p| regime(p.0, p.1) == reg).collect();
-        let err = p
-            .iter()
-            .map(|&&(l, z, w, _)| (sp::spherical_jn(l, z) - w).norm() / w.norm())
-            .fold(0.0, f64::max);
-        let t = time_per_call(budget, || {
-            p.iter()
-                .map(|&&(l, z, _, _)| sp::spherical_jn(l, z).re)
-                .sum::<f64>()
-        }) / p.len().max(1) as f64;
+        let (err, t) = sweep(
+            budget,
+            &p,
+            |&&(l, z, w, _)| (sp::spherical_jn(l, z) - w).norm() / w.norm(),
+            |&&(l, z, _, _)| sp::spherical_jn(l, z).re,
+        );
         rows.push(row(
             "spherical_jn",
             "points",
@@ -93,15 +103,12 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             t,
             reg,
         ));
-        let errr = p
-            .iter()
-            .map(|&&(l, z, _, r)| (sp::spherical_jn_ratio(l, z) - r).norm() / r.norm())
-            .fold(0.0, f64::max);
-        let tr = time_per_call(budget, || {
-            p.iter()
-                .map(|&&(l, z, _, _)| sp::spherical_jn_ratio(l, z).re)
-                .sum::<f64>()
-        }) / p.len().max(1) as f64;
+        let (errr, tr) = sweep(
+            budget,
+            &p,
+            |&&(l, z, _, r)| (sp::spherical_jn_ratio(l, z) - r).norm() / r.norm(),
+            |&&(l, z, _, _)| sp::spherical_jn_ratio(l, z).re,
+        );
         rows.push(row(
             "spherical_jn_ratio (Lentz)",
             "points",
@@ -114,20 +121,18 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     }
     // Real fast path vs the complex routine on the real-axis inputs.
     let real: Vec<_> = pts.iter().filter(|p| p.1.im == 0.0).collect();
-    let err = real
-        .iter()
-        .map(|&&(l, z, w, _)| (sp::spherical_jn_real(l, z.re) - w.re).abs() / w.re.abs())
-        .fold(0.0, f64::max);
-    let t_real = time_per_call(budget, || {
-        real.iter()
-            .map(|&&(l, z, _, _)| sp::spherical_jn_real(l, z.re))
-            .sum::<f64>()
-    }) / real.len().max(1) as f64;
-    let t_cplx = time_per_call(budget, || {
-        real.iter()
-            .map(|&&(l, z, _, _)| sp::spherical_jn(l, z).re)
-            .sum::<f64>()
-    }) / real.len().max(1) as f64;
+    let (err, t_real) = sweep(
+        budget,
+        &real,
+        |&&(l, z, w, _)| (sp::spherical_jn_real(l, z.re) - w.re).abs() / w.re.abs(),
+        |&&(l, z, _, _)| sp::spherical_jn_real(l, z.re),
+    );
+    let (_, t_cplx) = sweep(
+        budget,
+        &real,
+        |_| 0.0,
+        |&&(l, z, _, _)| sp::spherical_jn(l, z).re,
+    );
     rows.push(row(
         "spherical_jn_real (real fast path)",
         "points",
@@ -155,15 +160,12 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         })
         .filter(|p| p.2 > 2.3e-308)
         .collect();
-    let err = ins
-        .iter()
-        .map(|&(l, x, w)| (sp::spherical_in_scaled(l, x) - w).abs() / w)
-        .fold(0.0, f64::max);
-    let t = time_per_call(budget, || {
-        ins.iter()
-            .map(|&(l, x, _)| sp::spherical_in_scaled(l, x))
-            .sum::<f64>()
-    }) / ins.len().max(1) as f64;
+    let (err, t) = sweep(
+        budget,
+        &ins,
+        |&(l, x, w)| (sp::spherical_in_scaled(l, x) - w).abs() / w,
+        |&(l, x, _)| sp::spherical_in_scaled(l, x),
+    );
     rows.push(row(
         "spherical_in_scaled",
         "points",
@@ -207,14 +209,19 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         if p.is_empty() {
             continue;
         }
-        let err = p
-            .iter()
-            .filter(|p| p.3 <= 1e3)
-            .map(|&&(b, x, w, _)| (sp::hyp0f1(b, x) - w).abs() / w.abs())
-            .fold(0.0, f64::max);
-        let t = time_per_call(budget, || {
-            p.iter().map(|&&(b, x, _, _)| sp::hyp0f1(b, x)).sum::<f64>()
-        }) / p.len() as f64;
+        // Ill-conditioned points (cond > 1e3) are timed but left out of the error maximum.
+        let (err, t) = sweep(
+            budget,
+            &p,
+            |&&(b, x, w, cond)| {
+                if cond <= 1e3 {
+                    (sp::hyp0f1(b, x) - w).abs() / w.abs()
+                } else {
+                    0.0
+                }
+            },
+            |&&(b, x, _, _)| sp::hyp0f1(b, x),
+        );
         let xmax = p.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
         rows.push(row(
             "hyp0f1",
@@ -239,13 +246,12 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         ("|s| ≥ 0.1 (closed forms)", false),
     ] {
         let p: Vec<_> = ell.iter().filter(|p| (p.0.abs() < 0.1) == near).collect();
-        let ea = p
-            .iter()
-            .map(|p| (sp::asin_sqrt_ratio(p.0) - p.1).abs() / p.1)
-            .fold(0.0, f64::max);
-        let ta = time_per_call(budget, || {
-            p.iter().map(|p| sp::asin_sqrt_ratio(p.0)).sum::<f64>()
-        }) / p.len() as f64;
+        let (ea, ta) = sweep(
+            budget,
+            &p,
+            |p| (sp::asin_sqrt_ratio(p.0) - p.1).abs() / p.1,
+            |p| sp::asin_sqrt_ratio(p.0),
+        );
         rows.push(row(
             "asin_sqrt_ratio (Eq. AEllipsoid)",
             "points",
@@ -256,13 +262,12 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             name,
         ));
         let q: Vec<_> = p.iter().filter_map(|p| p.2.map(|w| (p.0, w))).collect();
-        let et = q
-            .iter()
-            .map(|&(s, w)| (sp::atanh_sqrt_ratio(s) - w).abs() / w)
-            .fold(0.0, f64::max);
-        let tt = time_per_call(budget, || {
-            q.iter().map(|p| sp::atanh_sqrt_ratio(p.0)).sum::<f64>()
-        }) / q.len().max(1) as f64;
+        let (et, tt) = sweep(
+            budget,
+            &q,
+            |&(s, w)| (sp::atanh_sqrt_ratio(s) - w).abs() / w,
+            |p| sp::atanh_sqrt_ratio(p.0),
+        );
         rows.push(row(
             "atanh_sqrt_ratio (Eq. Fbend)",
             "points",
