@@ -424,6 +424,13 @@ fn shape_of(lambda0: f64, l: f64, tol: f64) -> Shape {
 
 /// Continuation of a curve given by a local solver `solve(x, gamma_guess, state)` at fixed x,
 /// from `seed`, both ways. `state` carries the stretches.
+/// Whether the stretches of a new line point continue those of the last one: each moves by
+/// less than 20 %, so a corrector that slid onto another branch (a pancake falling into the
+/// sphere) is rejected and the step shortened.
+fn same_branch(old: &[f64], new: &[f64]) -> bool {
+    old.len() == new.len() && old.iter().zip(new).all(|(&a, &b)| (b / a).ln().abs() < 0.2)
+}
+
 /// `solve_g(g, x_guess, x_prev, state)` solves at fixed γ̃ for x (used where the line is steep).
 type SolveX<'a> = &'a dyn Fn(f64, f64, &[f64]) -> Option<(f64, Vec<f64>)>;
 type SolveG<'a> = &'a dyn Fn(f64, f64, f64, &[f64]) -> Option<(f64, Vec<f64>)>;
@@ -450,16 +457,18 @@ fn continue_curve(
         let mut h = opts.max_step;
         while pts.len() < opts.max_points {
             let last = pts.last().expect("seeded").clone();
-            if pts.len() >= 2 {
-                let prev = &pts[pts.len() - 2];
+            // Secant tangent from the latest earlier point far enough away to be meaningful.
+            if let Some(prev) =
+                pts.iter().rev().skip(1).find(|p| {
+                    ((last.x - p.x) / xspan).hypot((last.gamma_r - p.gamma_r) / gspan) > 1e-4
+                })
+            {
                 let (dx, dg) = (
                     (last.x - prev.x) / xspan,
                     (last.gamma_r - prev.gamma_r) / gspan,
                 );
                 let n = dx.hypot(dg);
-                if n > 0.0 {
-                    tangent = (dx / n, dg / n);
-                }
+                tangent = (dx / n, dg / n);
             }
             let steep = tangent.1.abs() > 2.0 * tangent.0.abs();
             let px = last.x + h * tangent.0 * xspan;
@@ -482,7 +491,8 @@ fn continue_curve(
             };
             match next {
                 Some((x, g, l))
-                    if (x - last.x).abs() / xspan + (g - last.gamma_r).abs() / gspan < 3.0 * h =>
+                    if (x - last.x).abs() / xspan + (g - last.gamma_r).abs() / gspan < 3.0 * h
+                        && same_branch(&last.lambdas, &l) =>
                 {
                     let inside = win.contains(x, g);
                     pts.push(LinePoint {

@@ -517,7 +517,7 @@ fn fig_varying_kappa(ctx: &mut Ctx) -> anyhow::Result<()> {
         Axis::lin("α̃").range(0.0, 1.0),
         Axis::lin("|γ̃_R|").range(1.0, 6.0),
     );
-    a.legend = Legend::UpperLeft;
+    a.legend = Legend::None;
     let mut data = Vec::new();
     for (i, &k) in kappas.iter().enumerate() {
         let (gs, as_) = critical_point(k)?;
@@ -537,6 +537,7 @@ fn fig_varying_kappa(ctx: &mut Ctx) -> anyhow::Result<()> {
             first = false;
         }
         a = a.with(Series::points("", vec![(as_, -gs)], color(i)).unlabelled());
+        a = a.label((as_ + 0.01, -gs - 0.12), &format!("κ̃_R={k}"), color(i));
         data.push(json!({"kappa_r": k, "critical_alpha": as_, "critical_gamma_r": gs,
             "lines": lines.iter().filter(|l| matches!(l.kind, LineKind::FirstOrder { .. })).map(|l| json!({
                 "kind": line_name(l.kind),
@@ -553,8 +554,8 @@ fn fig_varying_kappa(ctx: &mut Ctx) -> anyhow::Result<()> {
         .collect();
     let mut b = Chart::new(
         "b  critical point (α̃*, |γ̃_R*|) as κ̃_R goes 0 → 5/8",
-        Axis::lin("α̃*"),
-        Axis::lin("|γ̃_R*|"),
+        Axis::lin("α̃*").range(-0.02, 1.0),
+        Axis::lin("|γ̃_R*|").range(1.0, 5.3),
     );
     b.legend = Legend::UpperRight;
     b = b.with(Series::line(
