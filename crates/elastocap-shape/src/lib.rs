@@ -7,8 +7,8 @@
 //!   principal stretches of a uniaxial stretch ([`NeoHookean`], [`MooneyRivlin`], [`Gent`]; any
 //!   other model plugs in by implementing the trait).
 //! - [`Ellipsoid`] (and the contract's [`MooneyRivlinEllipsoid`], [`GentEllipsoid`]):
-//!   $\tilde F(\lambda) = F/(\mu R^3) = \frac{4\pi}{3}W(\lambda) + \tilde\gamma_R\tilde A(\lambda_0\lambda)
-//!   + \tilde\kappa_R\tilde F_\mathrm{bend}(\lambda_0\lambda)$ (Methods normalisation, Eqs. Fel,
+//!   $\tilde F(\lambda) = F/(\mu R^3) = \frac{4\pi}{3}W(\lambda) + \tilde\gamma_R\tilde A(\lambda_0\lambda) +
+//!   \tilde\kappa_R\tilde F_\mathrm{bend}(\lambda_0\lambda)$ (Methods normalisation, Eqs. Fel,
 //!   AEllipsoid, Fbend); the stress-free body is an ellipsoid of stretch λ₀, elasticity sees λ,
 //!   area and bending the current shape λ₀λ.
 //! - Exact derivatives and Taylor coefficients through [`Tps`] (truncated power series);
