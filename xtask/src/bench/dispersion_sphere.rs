@@ -29,8 +29,11 @@ fn row(method: &str, knob: &str, v: f64, error: f64, kind: &str, seconds: f64, n
     }
 }
 
-/// (l, s, γ̃_R, κ̃_R, ω̃²) of the reference file.
-fn cases() -> anyhow::Result<Vec<(u32, u32, f64, f64, f64)>> {
+/// (l, s, γ̃_R, κ̃_R, ω̃²) of one reference case.
+type Case = (u32, u32, f64, f64, f64);
+
+/// The cases of the reference file.
+fn cases() -> anyhow::Result<Vec<Case>> {
     let v: serde_json::Value = serde_json::from_str(REFERENCE)?;
     let num = |x: &serde_json::Value| -> f64 {
         x.as_str()

@@ -79,7 +79,8 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     for e in data["jn"].as_array().into_iter().flatten() {
         let want = Complex64::new(num(&e["j_re"]), num(&e["j_im"]));
         let ratio = Complex64::new(num(&e["ratio_re"]), num(&e["ratio_im"]));
-        if num(&e["cond"]) > COND_AWAY_FROM_ZERO || !(want.norm() > 2.3e-308) {
+        if num(&e["cond"]) > COND_AWAY_FROM_ZERO || want.norm().is_nan() || want.norm() <= 2.3e-308
+        {
             continue;
         }
         let l = e["l"].as_u64().unwrap_or(0) as u32;

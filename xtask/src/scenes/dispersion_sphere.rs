@@ -211,8 +211,11 @@ fn fig2b_modes(ctx: &mut Ctx) -> anyhow::Result<()> {
     )
 }
 
+/// One Fig. 2c curve: (l, ω̃_R, ω̃_I) for l = 2..=lmax.
+type Curve = Vec<(u32, f64, f64)>;
+
 /// ω̃_R(l) of the s = 1 branch at the three points: the Fig. 2c data.
-pub(crate) fn fig2c_data(lmax: u32) -> anyhow::Result<(f64, Vec<Vec<(u32, f64, f64)>>)> {
+pub(crate) fn fig2c_data(lmax: u32) -> anyhow::Result<(f64, Vec<Curve>)> {
     let (_, gc) = sphere::first_unstable_mode(FIG2C_KAPPA)?;
     let opts = SolveOptions::default();
     let curves = FIG2C_FACTORS

@@ -167,7 +167,7 @@ fn special_functions(ctx: &mut Ctx) -> anyhow::Result<()> {
         let cond = num(&e["cond"]);
         let got = spherical_jn(l, z);
         let err = (got - want).norm() / want.norm();
-        let k = if cond > COND_AWAY_FROM_ZERO || !(want.norm() > 2.3e-308) {
+        let k = if cond > COND_AWAY_FROM_ZERO || want.norm().is_nan() || want.norm() <= 2.3e-308 {
             4
         } else {
             worst = worst.max(err);
