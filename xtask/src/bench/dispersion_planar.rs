@@ -1,25 +1,13 @@
 //! Error-vs-runtime benchmarks of the planar half-space root finders.
 
 use super::super::{BenchOpts, Row, time_per_call};
+use super::row;
 use elastocap_dispersion::planar::{self, Compressible, Params, Tension, Viscous};
 use num_complex::Complex64;
 use std::path::Path;
 
 const FIG2F_KAPPAS: [f64; 5] = [0.1, 0.045, 1.0 / 27.0, 0.03, 0.02];
 const Q_MAX: f64 = 5.0;
-
-fn row(method: &str, knob: &str, v: f64, error: f64, kind: &str, seconds: f64, note: &str) -> Row {
-    Row {
-        area: "dispersion".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value: v,
-        error,
-        error_kind: kind.into(),
-        seconds,
-        note: note.into(),
-    }
-}
 
 /// Sample points (q̃, κ̃) of the active half-space: stable, near-marginal, unstable, near-cutoff.
 fn samples() -> Vec<(f64, f64)> {

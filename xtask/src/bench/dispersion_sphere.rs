@@ -3,6 +3,7 @@
 //! (with a SciPy counterpart under `--python`).
 
 use super::super::{BenchOpts, Row, time_per_call};
+use super::row;
 use elastocap_dispersion::sphere::{self, Droplet, Form, SolveOptions};
 
 const REFERENCE: &str =
@@ -15,19 +16,6 @@ const FIG2B_LMAX: u32 = 200;
 const FIG2C_KAPPA: f64 = 0.012;
 const FIG2C_FACTORS: [f64; 3] = [0.95, 1.0, 1.03];
 const FIG2C_LMAX: u32 = 16;
-
-fn row(method: &str, knob: &str, v: f64, error: f64, kind: &str, seconds: f64, note: &str) -> Row {
-    Row {
-        area: "dispersion".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value: v,
-        error,
-        error_kind: kind.into(),
-        seconds,
-        note: note.into(),
-    }
-}
 
 /// (l, s, γ̃_R, κ̃_R, ω̃²) of one reference case.
 type Case = (u32, u32, f64, f64, f64);
