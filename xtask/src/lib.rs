@@ -169,7 +169,12 @@ fn reproduce(names: &[String], quick: bool, out: &Path, progress: bool) -> anyho
         }
     }
     let wn = summary.iter().map(|s| s.0.len()).max().unwrap_or(5).max(5);
-    let wf = summary.iter().map(|s| s.1.chars().count()).max().unwrap_or(6).max(6);
+    let wf = summary
+        .iter()
+        .map(|s| s.1.chars().count())
+        .max()
+        .unwrap_or(6)
+        .max(6);
     println!("\n{:<wn$} {:<wf$} {:>10}  files", "scene", "figure", "time");
     for (name, fig, time, files) in &summary {
         let files: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
