@@ -7,13 +7,7 @@
 
 use super::{BenchOpts, Row, time_per_call};
 use elastocap_mesh::{MeshOptions, Solid, TetMesh, delaunay, mesh_solid_with};
-use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 fn row(method: &str, a: f64, error: f64, kind: &str, s: f64, note: String) -> Row {
     Row {
@@ -131,50 +125,21 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
 /// Runs scripts/bench/gmsh_ball.py in target/bench-venv (created on demand, `pip install gmsh
 /// meshio`); it also reads one of our VTU files with meshio.
 fn gmsh(sizes: &[f64], ball: &Solid) -> anyhow::Result<Vec<Row>> {
-    let root = root();
-    let venv = root.join("target/bench-venv");
-    let py = venv.join("bin/python");
-    if !py.exists() {
-        let ok = Command::new("python3")
-            .arg("-m")
-            .arg("venv")
-            .arg(&venv)
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "python3 -m venv failed");
-    }
-    if !Command::new(&py)
-        .args(["-c", "import gmsh, meshio"])
-        .status()?
-        .success()
-    {
-        let ok = Command::new(&py)
-            .args(["-m", "pip", "install", "-q", "gmsh", "meshio"])
-            .status()?
-            .success();
-        anyhow::ensure!(ok, "pip install gmsh meshio failed");
-    }
-    let out_dir = root.join("target/bench-gmsh");
+    let out_dir = super::python::root().join("target/bench-gmsh");
     std::fs::create_dir_all(&out_dir)?;
     let ours = mesh_solid_with(ball, 0.2, 1, &MeshOptions::default())?.0;
     let vtu = out_dir.join("elastocap_ball_a0.2.vtu");
     ours.write_vtu(&vtu)?;
-    let mut cmd = Command::new(&py);
-    cmd.arg(root.join("scripts/bench/gmsh_ball.py"))
-        .arg(&out_dir);
-    for a in sizes {
-        cmd.arg(a.to_string());
-    }
-    cmd.arg("--meshio-check").arg(&vtu);
+    let mut args = vec![out_dir.display().to_string()];
+    args.extend(sizes.iter().map(|a| a.to_string()));
+    args.extend(["--meshio-check".to_string(), vtu.display().to_string()]);
     let t = Instant::now();
-    let out = cmd.output()?;
+    let v = super::python::run_json(
+        &[("gmsh", "gmsh"), ("meshio", "meshio")],
+        "scripts/bench/gmsh_ball.py",
+        &args,
+    )?;
     let wall = t.elapsed().as_secs_f64();
-    anyhow::ensure!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout)?;
     let exact = 4.0 / 3.0 * std::f64::consts::PI;
     let mut rows = Vec::new();
     let mi = &v["meshio"];
