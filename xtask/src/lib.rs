@@ -158,7 +158,7 @@ fn reproduce(names: &[String], quick: bool, out: &Path, progress: bool) -> anyho
             Ok(secs) => summary.push((
                 s.name,
                 s.figure,
-                format!("{secs:.2} s"),
+                format!("{secs:.3} s"),
                 ctx.files().to_vec(),
             )),
             Err(e) => {
