@@ -69,6 +69,10 @@ enum Cmd {
         /// Where the markdown report goes.
         #[arg(long, default_value = "docs/error-vs-runtime.md")]
         report: PathBuf,
+        /// Rewrite the report and plots from the rows saved beside it (`<report>.json`) without
+        /// measuring anything.
+        #[arg(long)]
+        replot: bool,
     },
     /// Check the workspace's structural rules (dependency direction, no plotting in libraries).
     Tidy,
@@ -104,7 +108,17 @@ pub fn run_cli() -> anyhow::Result<()> {
             quick,
             python,
             report,
-        } => bench_main(&areas, quick, python, &report),
+            replot,
+        } => {
+            if replot {
+                let (rows, meta) = bench::report::read(&report)?;
+                bench::report::write(&rows, &report, &meta)?;
+                println!("replotted {} rows into {}", rows.len(), report.display());
+                Ok(())
+            } else {
+                bench_main(&areas, quick, python, &report)
+            }
+        }
         Cmd::Tidy => tidy::run(),
         Cmd::Ci => ci(),
     }
@@ -256,7 +270,7 @@ fn bench_main(areas: &[String], quick: bool, python: bool, report: &Path) -> any
         eprintln!("bench {name}");
         rows.extend(run(&opts).with_context(|| format!("bench area {name}"))?);
     }
-    bench::report::write(&rows, report, quick)?;
+    bench::report::write(&rows, report, &bench::report::Meta::now(quick))?;
     println!("wrote {} rows to {}", rows.len(), report.display());
     Ok(())
 }

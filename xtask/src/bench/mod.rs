@@ -3,7 +3,7 @@
 //! Each area owns one module returning [`Row`]s; the driver tabulates them into
 //! `docs/error-vs-runtime.md` and plots error against time per method.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 mod dispersion;
 mod mesh;
@@ -14,7 +14,7 @@ mod shape_cylinder;
 mod special;
 
 /// One measurement: a method at one setting of its accuracy knob.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Row {
     /// Area, e.g. `special`.
     pub area: String,
@@ -25,13 +25,21 @@ pub struct Row {
     /// The knob's value.
     pub knob_value: f64,
     /// Error measure (say which in `error_kind`), e.g. max relative error against the reference.
+    #[serde(deserialize_with = "null_as_nan")]
     pub error: f64,
     /// What `error` measures.
     pub error_kind: String,
-    /// Wall time per call (or per run) in seconds.
+    /// Wall time per call (or per run) in seconds; NaN (saved as `null`) where a row reports an
+    /// accuracy only.
+    #[serde(deserialize_with = "null_as_nan")]
     pub seconds: f64,
     /// Free-form note (inputs, regime, comparison partner).
     pub note: String,
+}
+
+/// JSON has no NaN: serde_json writes it as `null`; read it back as NaN.
+fn null_as_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// Options passed to each area's benchmarks.

@@ -6,29 +6,71 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// When and where the rows were measured (kept with them, so `--replot` does not lie).
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct Meta {
+    /// Commit the measurement ran at.
+    pub commit: Option<String>,
+    /// Whether the tree had uncommitted changes.
+    pub dirty: Option<bool>,
+    /// `--quick` settings.
+    pub quick: bool,
+    /// Cores available.
+    pub cores: usize,
+}
+
+impl Meta {
+    /// The state of this checkout and machine now.
+    pub fn now(quick: bool) -> Self {
+        let (commit, dirty) = crate::ctx::git_state();
+        let cores = std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1);
+        Meta {
+            commit,
+            dirty,
+            quick,
+            cores,
+        }
+    }
+}
+
+/// Reads rows and their metadata saved by [`write`].
+pub fn read(report: &Path) -> anyhow::Result<(Vec<Row>, Meta)> {
+    let json = report.with_extension("json");
+    let text = std::fs::read_to_string(&json)
+        .map_err(|e| anyhow::anyhow!("--replot reads {}: {e}", json.display()))?;
+    let v: serde_json::Value = serde_json::from_str(&text)?;
+    let rows: Vec<Row> = serde_json::from_value(v["rows"].clone())?;
+    let meta: Meta = serde_json::from_value(v["meta"].clone())?;
+    Ok((rows, meta))
+}
+
 /// Writes `report` (markdown), `<report stem>.json` (all rows) and one SVG/PNG plot per area
 /// next to it.
-pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
+pub fn write(rows: &[Row], report: &Path, meta: &Meta) -> anyhow::Result<()> {
     let dir = report.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
     let stem = report
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("error-vs-runtime");
-    let (commit, dirty) = crate::ctx::git_state();
     let mut md = String::new();
     writeln!(md, "# Error against run time\n")?;
     writeln!(
         md,
-        "Written by `cargo xtask bench{}` at commit {}{} on a machine with {} cores. Seconds are wall \
-         time per call (or per run, where the method is a whole run); errors are measured against \
-         the reference named in each row.\n",
-        if quick { " --quick" } else { "" },
-        commit.as_deref().unwrap_or("unknown"),
-        if dirty == Some(true) { " (dirty)" } else { "" },
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
+        "Measured by `cargo xtask bench{}` at commit {}{} on a machine with {} cores. Seconds \
+         are wall time per call (or per run, where the method is a whole run); errors are measured \
+         against the reference named in each row. `cargo xtask bench --replot` redraws this page \
+         from `{stem}.json` without measuring.\n",
+        if meta.quick { " --quick" } else { "" },
+        meta.commit.as_deref().unwrap_or("unknown"),
+        if meta.dirty == Some(true) {
+            " (dirty)"
+        } else {
+            ""
+        },
+        meta.cores,
     )?;
     let mut by_area: BTreeMap<&str, Vec<&Row>> = BTreeMap::new();
     for r in rows {
@@ -58,23 +100,35 @@ pub fn write(rows: &[Row], report: &Path, quick: bool) -> anyhow::Result<()> {
                 .or_default()
                 .push((r.seconds, r.error.max(1e-17)));
         }
+        // Headroom above the data keeps the legend (upper right) off the points.
+        let errs = methods.values().flatten().map(|p| p.1);
+        let (lo, hi) = errs.fold((f64::INFINITY, 0.0f64), |(l, h), e| (l.min(e), h.max(e)));
         let mut chart = Chart::new(
-            &format!("{area}: error against run time"),
-            Axis::log("seconds per call"),
-            Axis::log("error"),
+            &format!("{area}: error against run time (error measures per method: see the table)"),
+            Axis::log("seconds per call (or per run)"),
+            Axis::log("error").range(
+                lo / 3.0,
+                hi * 10f64.powf(0.6 * methods.len() as f64).max(1e3),
+            ),
         );
         for (i, (m, mut pts)) in methods.into_iter().enumerate() {
             pts.sort_by(|a, b| a.0.total_cmp(&b.0));
             let mut s = Series::line(m, pts, plot::color(i));
-            s.style = plot::Style::LinePoints;
+            // Past the ten palette colours, dashes tell methods apart.
+            s.style = if i < plot::PALETTE.len() {
+                plot::Style::LinePoints
+            } else {
+                plot::Style::Dashed
+            };
             chart = chart.with(s);
         }
         plot_area(dir, &format!("{stem}-{area}"), &chart)?;
     }
     std::fs::write(report, md)?;
+    let saved = serde_json::json!({ "meta": meta, "rows": rows });
     std::fs::write(
         dir.join(format!("{stem}.json")),
-        serde_json::to_string_pretty(rows)? + "\n",
+        serde_json::to_string_pretty(&saved)? + "\n",
     )?;
     Ok(())
 }
@@ -83,5 +137,14 @@ fn plot_area(dir: &Path, stem: &str, chart: &Chart) -> anyhow::Result<()> {
     // Reuse the scene writer: a context named after the file stem writes <stem>.svg and .png.
     let name: &'static str = Box::leak(stem.to_string().into_boxed_str());
     let mut ctx = crate::ctx::Ctx::new(name, "", false, dir, false);
-    plot::save(&mut ctx, "", 1, 1, std::slice::from_ref(chart))
+    plot::save_custom(
+        &mut ctx,
+        "",
+        (1000, 650),
+        &plot::Grid {
+            rows: 1,
+            cols: 1,
+            charts: std::slice::from_ref(chart),
+        },
+    )
 }
