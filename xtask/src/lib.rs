@@ -291,7 +291,11 @@ fn ci() -> anyhow::Result<()> {
     ];
     for args in steps {
         eprintln!("$ cargo {}", args.join(" "));
-        let status = Command::new(env!("CARGO")).args(*args).status()?;
+        let mut cmd = Command::new(env!("CARGO"));
+        if args[0] == "doc" {
+            cmd.env("RUSTDOCFLAGS", "-D warnings");
+        }
+        let status = cmd.args(*args).status()?;
         if !status.success() {
             bail!("cargo {} failed", args.join(" "));
         }

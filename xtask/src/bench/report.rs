@@ -35,7 +35,7 @@ impl Meta {
     }
 }
 
-/// Reads rows and their metadata saved by [`write`].
+/// Reads rows and their metadata saved by [`write()`].
 pub fn read(report: &Path) -> anyhow::Result<(Vec<Row>, Meta)> {
     let json = report.with_extension("json");
     let text = std::fs::read_to_string(&json)
