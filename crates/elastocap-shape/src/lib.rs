@@ -24,6 +24,7 @@ mod ellipsoid;
 mod error;
 mod material;
 mod minimize;
+mod near_critical;
 mod phase;
 mod tps;
 
@@ -36,7 +37,7 @@ pub use error::Error;
 pub use material::{Gent, MooneyRivlin, NeoHookean, StrainEnergy, UniaxialStretch};
 pub use minimize::{MinimaOptions, MinimaReport, Minimum, Shape};
 pub use phase::{
-    LineKind, LinePoint, Phase, PhaseGrid, TraceOptions, TransitionLine, Window, first_order_point,
-    minima_along_gamma, phase_grid, spinodal_point, transition_lines,
+    LineKind, LinePoint, NEAR_CRITICAL_GAP, Phase, PhaseGrid, TraceOptions, TransitionLine, Window,
+    first_order_point, minima_along_gamma, phase_grid, spinodal_point, transition_lines,
 };
 pub use tps::{Scalar, Tps};

@@ -829,7 +829,7 @@ pub fn transition_lines<M: StrainEnergy>(
         }
     }
     let mut kept = join_pieces(kept, win);
-    close_at_critical_point(&make, win, &mut kept);
+    close_at_critical_point(&make, win, opts, &mut kept);
     Ok(kept)
 }
 
@@ -872,12 +872,16 @@ fn join_pieces(mut lines: Vec<TransitionLine>, win: &Window) -> Vec<TransitionLi
 }
 
 /// Next to the critical point the band between a first-order line and its spinodal narrows like
-/// the square of the distance, and the corrector stops a little short (Δp ~ 1e-2). Lines ending
-/// within 5 % of the window of the critical point (found from A₂ = A₃ = 0 along p, λ₀ = 1 only)
-/// are closed by a segment to it (that point's `lambdas` is `[1.0]`).
+/// the square of the distance, and the corrector on the full energy stops short (Δp ~ 1e-2).
+/// Lines ending within 5 % of the window of the critical point (found from A₂ = A₃ = 0 along p,
+/// λ₀ = 1 only) are continued to it on the regularised series systems of
+/// [`crate::near_critical`], at p approaching p* geometrically down to
+/// [`NEAR_CRITICAL_GAP`] of the window, and end at the critical point itself (whose `lambdas`
+/// is `[1.0]`).
 fn close_at_critical_point<M: StrainEnergy>(
     make: &impl Fn(f64) -> Ellipsoid<M>,
     win: &Window,
+    opts: &TraceOptions,
     lines: &mut [TransitionLine],
 ) {
     if make(win.x.0).lambda0 != 1.0 {
@@ -901,10 +905,96 @@ fn close_at_critical_point<M: StrainEnergy>(
             continue;
         }
         let (first, last) = (d(&l.points[0]), d(l.points.last().expect("non-empty")));
-        if last <= first && last < 0.05 {
-            l.points.push(cp.clone());
-        } else if first < 0.05 {
-            l.points.insert(0, cp.clone());
+        let at_end = last <= first;
+        if first.min(last) >= 0.05 {
+            continue;
+        }
+        let end = if at_end {
+            l.points.last().expect("non-empty")
+        } else {
+            &l.points[0]
+        };
+        let mut ext = extend_to_critical(make, l.kind, end, &cp, xs, opts);
+        ext.push(cp.clone());
+        if at_end {
+            l.points.extend(ext);
+        } else {
+            ext.reverse();
+            ext.append(&mut l.points);
+            l.points = ext;
         }
     }
+}
+
+/// How close (fraction of the window in p) the series continuation comes to the critical point
+/// before the critical point itself closes the line.
+pub const NEAR_CRITICAL_GAP: f64 = 1e-7;
+
+/// Points from `end` (excluded) towards the critical point `cp` (excluded) on the series
+/// systems; stops early (returning what it has) if the series solve fails.
+fn extend_to_critical<M: StrainEnergy>(
+    make: &impl Fn(f64) -> Ellipsoid<M>,
+    kind: LineKind,
+    end: &LinePoint,
+    cp: &LinePoint,
+    xspan: f64,
+    opts: &TraceOptions,
+) -> Vec<LinePoint> {
+    use crate::near_critical::{Branch, Local, solve};
+    let (branch, mut v) = match (kind, end.lambdas.as_slice()) {
+        (LineKind::FirstOrder { low, high }, &[a, b]) => {
+            if low == Shape::Sphere || high == Shape::Sphere {
+                let other = if low == Shape::Sphere { b } else { a };
+                (Branch::SphereCoexistence, [other - 1.0, 0.0])
+            } else {
+                (
+                    Branch::TwoMinima,
+                    [0.5 * (a + b) - 1.0, (0.5 * (b - a)).powi(2)],
+                )
+            }
+        }
+        (LineKind::Spinodal { .. }, &[l]) => (Branch::Fold, [l - 1.0, 0.0]),
+        _ => return Vec::new(),
+    };
+    let lambdas = |v: [f64; 2]| -> Option<Vec<f64>> {
+        match branch {
+            Branch::SphereCoexistence => Some(if v[0] < 0.0 {
+                vec![1.0 + v[0], 1.0]
+            } else {
+                vec![1.0, 1.0 + v[0]]
+            }),
+            Branch::Fold => Some(vec![1.0 + v[0]]),
+            Branch::TwoMinima => {
+                let d = v[1].sqrt();
+                (v[1] > 0.0).then(|| vec![1.0 + v[0] - d, 1.0 + v[0] + d])
+            }
+        }
+    };
+    let mut g = end.gamma_r;
+    let mut out = Vec::new();
+    let dx0 = end.x - cp.x;
+    let mut t = 1.0;
+    loop {
+        // Steps no longer than the tracer's, shrinking geometrically towards p*.
+        let step = (opts.max_step * xspan / (dx0.abs() * t)).min(0.3);
+        t *= 1.0 - step;
+        if dx0.abs() * t < NEAR_CRITICAL_GAP * xspan {
+            break;
+        }
+        let x = cp.x + dx0 * t;
+        let Some((gn, vn)) = solve(&Local::new(&make(x)), branch, g, v) else {
+            break;
+        };
+        let Some(l) = lambdas(vn) else {
+            break;
+        };
+        g = gn;
+        v = vn;
+        out.push(LinePoint {
+            x,
+            gamma_r: g,
+            lambdas: l,
+        });
+    }
+    out
 }

@@ -2,8 +2,9 @@
 //! boundary, spinodal conditions, the meeting at the critical point.
 
 use elastocap_shape::{
-    Ellipsoid, LineKind, MinimaOptions, MooneyRivlin, Phase, Shape, TraceOptions, TransitionLine,
-    Window, critical_point, phase_grid, transition_lines,
+    Ellipsoid, LineKind, MinimaOptions, MooneyRivlin, NEAR_CRITICAL_GAP, Phase, Shape, Tps,
+    TraceOptions, TransitionLine, Window, critical_point, first_order_point, phase_grid,
+    spinodal_point, transition_lines,
 };
 
 fn mr(kappa_r: f64, lambda0: f64) -> impl Fn(f64) -> Ellipsoid<MooneyRivlin> + Sync {
@@ -75,8 +76,18 @@ fn first_order_points_match_bisection_of_the_global_phase() {
         .iter()
         .filter(|l| matches!(l.kind, LineKind::FirstOrder { .. }))
     {
-        // A few points away from the critical point (the closing segment is not a solve).
-        for p in l.points.iter().filter(|p| p.lambdas.len() == 2).step_by(17) {
+        // A few points away from the critical point, where the two minima are distinct enough
+        // for a bisection on the global shape ±1e-4 in γ̃ (the near-critical points are checked
+        // in `lines_are_continued_to_the_critical_point`).
+        let (gs, as_) = critical_point(0.3).unwrap();
+        for p in l
+            .points
+            .iter()
+            .filter(|p| {
+                p.lambdas.len() == 2 && (p.x - as_).abs().hypot((p.gamma_r - gs) / 4.0) > 0.02
+            })
+            .step_by(17)
+        {
             let e = make(p.x);
             // Equal energies of two distinct minima.
             let mut eg = e;
@@ -191,4 +202,141 @@ fn phase_grid_rejects_bad_parameters() {
     let make = mr(0.3, 1.0);
     assert!(phase_grid(&make, &[1.5], &[-3.0], &MinimaOptions::default()).is_err());
     assert!(phase_grid(&make, &[0.5], &[f64::NAN], &MinimaOptions::default()).is_err());
+}
+
+/// The Landau coefficients $(A_2, A_3, A_4, A_5)$ of the body at γ̃ about the sphere.
+fn a_k(e: &Ellipsoid<MooneyRivlin>, g: f64) -> [f64; 4] {
+    let mut e = *e;
+    e.gamma_r = g;
+    let c = e.energy_t(Tps::<6>::variable(1.0)).c;
+    [c[2], c[3], c[4], c[5]]
+}
+
+#[test]
+fn lines_are_continued_to_the_critical_point() {
+    let lines = fig3b_lines();
+    let (gs, as_) = critical_point(0.3).unwrap();
+    let make = mr(0.3, 1.0);
+    // Window units: α̃ span 1, γ̃ span 4.
+    let dist = |p: &elastocap_shape::LinePoint| (p.x - as_).abs().hypot((p.gamma_r - gs) / 4.0);
+    for l in lines.iter().filter(|l| l.kind != LineKind::SphereStability) {
+        let n = l.points.len();
+        let (near, before) = if dist(&l.points[0]) < dist(&l.points[n - 1]) {
+            (&l.points[0], &l.points[1])
+        } else {
+            (&l.points[n - 1], &l.points[n - 2])
+        };
+        assert!(dist(near) < 1e-14, "{:?}", l.kind);
+        // The last solved point is within the series continuation's gap (its last geometric
+        // step may overshoot the gap by at most a factor 2).
+        let d = dist(before);
+        assert!(
+            d < 2.0 * NEAR_CRITICAL_GAP * 25.0 && before.lambdas != [1.0],
+            "{:?}: {d:e}",
+            l.kind
+        );
+        // Traced, not closed by a segment: many solved points within 1 % of the critical point.
+        let close = l
+            .points
+            .iter()
+            .filter(|p| dist(p) < 0.01 && dist(p) > 0.0)
+            .count();
+        assert!(close >= 10, "{:?}: {close}", l.kind);
+
+        for p in l.points.iter().filter(|p| dist(p) < 0.02 && dist(p) > 0.0) {
+            let mut e = make(p.x);
+            e.gamma_r = p.gamma_r;
+            // Full-energy stationarity (O(10) terms cancelling: rounding ~1e-13).
+            for &lam in &p.lambdas {
+                if lam != 1.0 {
+                    assert!(e.derivatives(lam)[1].abs() < 1e-11, "{p:?}");
+                }
+            }
+            let a = a_k(&make(p.x), p.gamma_r);
+            let eps = p
+                .lambdas
+                .iter()
+                .map(|l| (l - 1.0).abs())
+                .fold(0.0, f64::max);
+            // A₂ ~ uε² cancels from O(10) terms: below ε ~ 1e-4 the test's own A₂ loses digits.
+            if eps < 1e-4 {
+                continue;
+            }
+            match l.kind {
+                LineKind::FirstOrder { low, high }
+                    if low == Shape::Sphere || high == Shape::Sphere =>
+                {
+                    let (fa, fb) = (e.energy(p.lambdas[0]), e.energy(p.lambdas[1]));
+                    assert!((fa - fb).abs() < 1e-11 * fa.abs(), "{p:?}");
+                    // Landau: r = w²/(4u), i.e. A₂A₄/A₃² → 1/4, with O(ε) corrections.
+                    let ratio = a[0] * a[2] / (a[1] * a[1]);
+                    assert!((ratio - 0.25).abs() < 20.0 * eps, "{p:?}: {ratio}");
+                }
+                LineKind::FirstOrder { .. } => {
+                    let (fa, fb) = (e.energy(p.lambdas[0]), e.energy(p.lambdas[1]));
+                    assert!((fa - fb).abs() < 1e-11 * fa.abs(), "{p:?}");
+                    // Landau with the quintic term v = A₅: r = −2u d², w = v d², so
+                    // A₃/A₂ → A₅/(2A₄) (the line is not w = 0).
+                    let want = a[3] / (2.0 * a[2]);
+                    assert!(
+                        (a[1] / a[0] - want).abs() < 20.0 * eps * want.abs(),
+                        "{p:?}"
+                    );
+                }
+                LineKind::Spinodal { .. } => {
+                    // Landau: r = 9w²/(32u).
+                    let ratio = a[0] * a[2] / (a[1] * a[1]);
+                    assert!((ratio - 9.0 / 32.0).abs() < 20.0 * eps, "{p:?}: {ratio}");
+                }
+                LineKind::SphereStability => unreachable!(),
+            }
+        }
+    }
+}
+
+#[test]
+fn series_continuation_agrees_with_the_full_energy_solvers() {
+    // Where the full-energy correctors still work (1e-3 to 2e-2 from the critical point), the
+    // series points must be their fixed points: Newton on the full energy from a series point
+    // moves γ̃ by less than 1e-10 (the series is exact to ~1e-14 there).
+    let lines = fig3b_lines();
+    let (gs, as_) = critical_point(0.3).unwrap();
+    let make = mr(0.3, 1.0);
+    let dist = |p: &elastocap_shape::LinePoint| (p.x - as_).abs().hypot((p.gamma_r - gs) / 4.0);
+    let mut checked = 0;
+    for l in lines.iter().filter(|l| l.kind != LineKind::SphereStability) {
+        for p in l.points.iter().filter(|p| dist(p) > 1e-3 && dist(p) < 0.02) {
+            let e = make(p.x);
+            let mut eg = e;
+            eg.gamma_r = p.gamma_r;
+            let area_slope = |l: f64| eg.parts(Tps::<2>::variable(l)).1.c[1];
+            // The full-energy solvers are ill-conditioned here: γ̃ is found from a difference of
+            // O(10) energies (or slopes) divided by the area difference ΔS (or S'), so their own
+            // rounding error is ~64 ε_mach·|F|/|ΔS|; compare within that, never worse than 1e-10.
+            let (got, cond) = match *p.lambdas.as_slice() {
+                [a, b] => (
+                    first_order_point(&e, p.gamma_r, a, b, 1e-12).map(|r| r.0),
+                    64.0 * f64::EPSILON * eg.energy(a).abs()
+                        / (eg.parts(a).1 - eg.parts(b).1).abs(),
+                ),
+                [x] => (
+                    spinodal_point(&e, x, 1e-12).map(|r| r.0),
+                    64.0 * f64::EPSILON * 30.0 / area_slope(x).abs(),
+                ),
+                _ => (None, 0.0),
+            };
+            if let Some(g) = got {
+                let tol = 1e-11 + cond;
+                assert!(
+                    (g - p.gamma_r).abs() < tol,
+                    "{:?} {p:?}: {g} tol {tol:e}",
+                    l.kind
+                );
+                if tol <= 1e-10 {
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 8, "{checked}");
 }
