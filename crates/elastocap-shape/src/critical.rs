@@ -3,11 +3,13 @@
 //! $\tilde F$ is linear in $\tilde\gamma_R$: $A_k = P_k(p) + \tilde\gamma_R S_k$ with $S_k$ the
 //! Taylor coefficients of the sphere's area. So $A_2 = 0$ fixes $\tilde\gamma_R(p) =
 //! -P_2(p)/S_2$ exactly, and the critical value of any other parameter $p$ is a root of the
-//! scalar $A_3(p, \tilde\gamma_R(p))$, bracketed and solved by the Illinois method. Every
+//! scalar $A_3(p, \tilde\gamma_R(p))$, bracketed and solved by the shared Brent method
+//! ([`elastocap_special::roots`]). Every
 //! material model gets a critical point this way; nothing here knows the Mooney–Rivlin formula.
 
 use crate::material::{Gent, MooneyRivlin, StrainEnergy, check_range};
 use crate::{Ellipsoid, Error};
+use elastocap_special::roots::{BrentOptions, try_brent_with_ends};
 
 /// A critical point in the plane ($p$, $\tilde\gamma_R$) for a one-parameter family of bodies.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,58 +54,27 @@ pub fn critical_point_along<M: StrainEnergy>(
         let g = -pp.c[2] / ss.c[2];
         Ok((pp.c[3] + g * ss.c[3], g, pp.c[4] + g * ss.c[4]))
     };
-    let (mut a, mut b) = (p_lo, p_hi);
-    let (mut fa, _, _) = eval(a)?;
-    let (mut fb, _, _) = eval(b)?;
+    let (fa, _, _) = eval(p_lo)?;
+    let (fb, _, _) = eval(p_hi)?;
     if !(fa.is_finite() && fb.is_finite()) || (fa < 0.0) == (fb < 0.0) {
         return Err(Error::NoSolution {
             what: format!("A3 has no sign change for the parameter in [{p_lo}, {p_hi}]"),
         });
     }
-    let mut side = 0;
-    for it in 1..=200 {
-        let c = (a * fb - b * fa) / (fb - fa);
-        let (fc, g, a4) = eval(c)?;
-        if fc == 0.0 || (b - a).abs() <= tol * c.abs().max(1.0) || it == 200 {
-            if it == 200 && fc.abs() > 1e-10 {
-                return Err(Error::NotConverged {
-                    iterations: it,
-                    residual: fc.abs(),
-                });
-            }
-            return Ok(CriticalPoint {
-                parameter: c,
-                gamma_r: g,
-                a4,
-                iterations: it,
-            });
-        }
-        if (fc < 0.0) == (fb < 0.0) {
-            b = c;
-            fb = fc;
-            if side == -1 {
-                fa *= 0.5;
-            }
-            side = -1;
-        } else {
-            a = c;
-            fa = fc;
-            if side == 1 {
-                fb *= 0.5;
-            }
-            side = 1;
-        }
-        // A linear A3 (Mooney–Rivlin in α̃) is solved exactly by the first secant step.
-        if fc.abs() <= 1e-16 * (fa.abs() + fb.abs()) {
-            return Ok(CriticalPoint {
-                parameter: c,
-                gamma_r: g,
-                a4,
-                iterations: it,
-            });
-        }
-    }
-    unreachable!("the loop returns by its last iteration")
+    // `tol` both relative and absolute: the bracket closes to tol·max(|p*|, 1).
+    let root = try_brent_with_ends(
+        |p| eval(p).map(|r| r.0),
+        (p_lo, fa),
+        (p_hi, fb),
+        BrentOptions::new(tol, tol),
+    )?;
+    let (_, g, a4) = eval(root.x)?;
+    Ok(CriticalPoint {
+        parameter: root.x,
+        gamma_r: g,
+        a4,
+        iterations: root.iterations,
+    })
 }
 
 /// The Mooney–Rivlin critical point $(\tilde\gamma_R^*, \tilde\alpha^*)$ at bending modulus

@@ -29,3 +29,31 @@ pub enum Error {
         what: String,
     },
 }
+
+/// The shared root finder's errors in this crate's terms (the public API keeps one error type).
+impl From<elastocap_special::Error> for Error {
+    fn from(e: elastocap_special::Error) -> Self {
+        use elastocap_special::Error as S;
+        match e {
+            S::InvalidParameter {
+                name,
+                value,
+                allowed,
+            } => Error::InvalidParameter {
+                name,
+                value,
+                allowed,
+            },
+            S::NotConverged {
+                iterations,
+                residual,
+            } => Error::NotConverged {
+                iterations,
+                residual,
+            },
+            other => Error::NoSolution {
+                what: other.to_string(),
+            },
+        }
+    }
+}

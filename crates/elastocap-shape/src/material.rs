@@ -9,6 +9,7 @@
 
 use crate::Error;
 use crate::tps::Scalar;
+use elastocap_special::roots::{BrentOptions, brent};
 
 /// Invariants and principal stretches of a uniaxial, incompressible stretch $\lambda$.
 ///
@@ -194,17 +195,11 @@ impl StrainEnergy for Gent {
         }
         // Roots of λ³ − (3 + 1/β)λ + 2 = 0 on either side of λ = 1: β(I₁ − 3) = 1.
         let g = |l: f64| (l - 1.0) * (l - 1.0) * (l + 2.0) / l - 1.0 / self.beta;
-        let bisect = |mut a: f64, mut b: f64| {
-            for _ in 0..200 {
-                let m = 0.5 * (a + b);
-                if (g(m) > 0.0) == (g(a) > 0.0) {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
-            0.5 * (a + b)
-        };
+        // g is monotone on each side of λ = 1 and changes sign on the brackets below; full
+        // double precision (the domain edge is where the energy becomes +∞). The loops below
+        // guarantee the sign change, so Brent cannot fail; the midpoint is only a formal fallback.
+        let root =
+            |a: f64, b: f64| brent(g, a, b, BrentOptions::default()).map_or(0.5 * (a + b), |r| r.x);
         let mut hi = 2.0;
         while g(hi) < 0.0 {
             hi *= 2.0;
@@ -213,7 +208,7 @@ impl StrainEnergy for Gent {
         while g(lo) < 0.0 {
             lo *= 0.5;
         }
-        (bisect(lo, 1.0), bisect(1.0, hi))
+        (root(lo, 1.0), root(1.0, hi))
     }
 }
 

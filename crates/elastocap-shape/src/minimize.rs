@@ -188,6 +188,11 @@ pub(crate) fn grid<M: StrainEnergy>(e: &Ellipsoid<M>, opts: &MinimaOptions) -> V
 }
 
 /// Safeguarded Newton for component `k` of `eval` on a bracket with a sign change.
+///
+/// Not the shared Brent of `elastocap_special::roots` on purpose: every evaluation here already
+/// yields the exact next derivative from the series arithmetic at almost no extra cost, so Newton
+/// converges quadratically (3–5 steps from the secant start on the grid) where Brent would need
+/// more evaluations; the bracket and bisection fallback keep it as safe as Brent.
 fn refine(
     eval: &impl Fn(f64, usize) -> D5,
     k: usize,
