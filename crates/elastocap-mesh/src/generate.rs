@@ -11,6 +11,12 @@
 //!    [15°, 155°] is lifted off the opposite face (or moved at random, boundary points along the
 //!    boundary); moves that worsen the cells around the vertex are undone, and the best
 //!    configuration seen is kept. Flat cells of boundary points only are peeled off.
+//! 5. Polish with the connectivity fixed: each vertex of a cell still outside the targets moves
+//!    to the best of a few trial positions for the cells around it (free boundary points stay
+//!    on their face, rim and ring points on their circle). Re-triangulating cannot finish the
+//!    job near the rims and disks of cylinders and cones, where the Delaunay connectivity of
+//!    points on circles and planes is degenerate and each re-triangulation undoes part of
+//!    what the moves gained.
 //!
 //! The Delaunay tetrahedralisation of points of a convex set fills their convex hull, so
 //! every cell lies in the solid and the boundary triangles are the hull of the boundary points
@@ -43,8 +49,11 @@ pub struct MeshOptions {
     pub surface_sweeps: usize,
     /// ODT smoothing sweeps of interior points.
     pub smoothing_sweeps: usize,
-    /// Rounds of sliver perturbation.
+    /// Rounds of sliver perturbation (each re-triangulates).
     pub sliver_rounds: usize,
+    /// Passes of the final polish: vertices of cells outside the dihedral targets move to the
+    /// best of a few trial positions for the cells around them, connectivity kept.
+    pub polish_passes: usize,
     /// Refuse meshes estimated to need more vertices than this.
     pub max_vertices: usize,
     /// Sliver removal perturbs vertices of cells with a smaller dihedral angle (degrees).
@@ -58,7 +67,8 @@ impl Default for MeshOptions {
         MeshOptions {
             surface_sweeps: 30,
             smoothing_sweeps: 6,
-            sliver_rounds: 12,
+            sliver_rounds: 8,
+            polish_passes: 30,
             max_vertices: MAX_VERTICES,
             target_min_dihedral_deg: 15.0,
             target_max_dihedral_deg: 155.0,
@@ -83,6 +93,8 @@ pub struct MeshReport {
     pub sliver_rounds: usize,
     /// Flat tetrahedra peeled off the boundary.
     pub peeled: usize,
+    /// Vertex moves of the final fixed-connectivity polish.
+    pub polish_moves: usize,
 }
 
 /// A disordered tetrahedral mesh of the ball of radius `radius` centred at the origin with
@@ -295,7 +307,7 @@ pub fn mesh_solid_with(
                         pts[i][1] + 0.25 * h * d[1],
                         pts[i][2] + 0.25 * h * d[2],
                     ]);
-                    if norm(sub(q, pts[i])) < 0.3 * h {
+                    if norm(sub(q, pts[i])) < 0.3 * h && solid.same_face(pts[i], q) {
                         base[i] = Some((pts[i], w[i]));
                         pts[i] = q;
                         break;
@@ -341,7 +353,10 @@ pub fn mesh_solid_with(
             break;
         }
     }
-    let (pts, tets, peeled, _, off_target) = best;
+    let (mut pts, tets, peeled, _, _) = best;
+    let moves = polish(solid, &mut pts, &tets, (ns, n_fixed), h, opts, &mut rng);
+    let score = |t: &[usize; 4]| cell_score(t.map(|i| pts[i]), opts);
+    let off_target = tets.iter().filter(|t| score(t) < 1.0).count();
     let mesh = TetMesh::new(pts, tets)?;
     let report = MeshReport {
         boundary_vertices: ns,
@@ -351,8 +366,128 @@ pub fn mesh_solid_with(
         off_target_after: off_target,
         sliver_rounds: rounds,
         peeled,
+        polish_moves: moves,
     };
     Ok((mesh, report))
+}
+
+/// How far a cell is inside the dihedral targets of `opts`: min(θ_min/target_min,
+/// (180° − θ_max)/(180° − target_max)), ≥ 1 on target; −∞ for a cell that is not positively
+/// oriented (exact sign).
+fn cell_score(p: [[f64; 3]; 4], opts: &MeshOptions) -> f64 {
+    if crate::predicates::orient(&p[0], &p[1], &p[2], &p[3]) <= 0.0 {
+        return f64::NEG_INFINITY;
+    }
+    let (lo, hi) = dihedral_extremes(p);
+    (lo.to_degrees() / opts.target_min_dihedral_deg)
+        .min((180.0 - hi.to_degrees()) / (180.0 - opts.target_max_dihedral_deg))
+}
+
+/// Final sliver removal with the connectivity kept: every vertex of a cell outside the
+/// dihedral targets tries a few positions (lifted off the opposite face of that cell, or at
+/// random; free boundary points projected back onto their face, rim and ring points turned
+/// about the axis on their circle; corners, apex and disk centres stay) and takes the one that
+/// most improves the worst cell around it. Moves only ever raise the worst score of the cells
+/// they touch and keep every cell positively oriented, so the mesh stays valid and the boundary
+/// points stay on the true surface. Returns the number of moves.
+///
+/// The re-triangulating rounds before cannot finish this near the rims and disks of
+/// axisymmetric solids: there the Delaunay connectivity of points on circles and planes is
+/// degenerate, and each re-triangulation undoes part of what a move gained.
+fn polish(
+    solid: &Solid,
+    pts: &mut [[f64; 3]],
+    tets: &[[usize; 4]],
+    (ns, n_fixed): (usize, usize),
+    h: f64,
+    opts: &MeshOptions,
+    rng: &mut ChaCha8Rng,
+) -> usize {
+    let mut star: Vec<Vec<u32>> = vec![Vec::new(); pts.len()];
+    for (ti, t) in tets.iter().enumerate() {
+        for &i in t {
+            star[i].push(ti as u32);
+        }
+    }
+    let star_score = |pts: &[[f64; 3]], v: usize| {
+        star[v]
+            .iter()
+            .map(|&ti| cell_score(tets[ti as usize].map(|i| pts[i]), opts))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut moves = 0;
+    for _ in 0..opts.polish_passes {
+        let mut bad: Vec<(f64, usize)> = tets
+            .iter()
+            .enumerate()
+            .map(|(ti, t)| (cell_score(t.map(|i| pts[i]), opts), ti))
+            .filter(|&(s, _)| s < 1.0)
+            .collect();
+        if bad.is_empty() {
+            break;
+        }
+        bad.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let mut moved_any = false;
+        for &(_, ti) in &bad {
+            let t = tets[ti];
+            for k in 0..4 {
+                let v = t[k];
+                if cell_score(t.map(|i| pts[i]), opts) >= 1.0 {
+                    break;
+                }
+                let p0 = pts[v];
+                let f = crate::mesh::FACES[k].map(|j| pts[t[j]]);
+                let n = crate::mesh::cross(sub(f[1], f[0]), sub(f[2], f[0]));
+                let l = norm(n);
+                // Outward normal of face k points away from vertex k: flip it.
+                let lift = [-n[0] / l, -n[1] / l, -n[2] / l];
+                let mut best = (star_score(pts, v), p0);
+                for c in 0..12 {
+                    let q = if v < n_fixed {
+                        match solid.slide_feature(p0, h, rng) {
+                            Some(q) => q,
+                            None => break,
+                        }
+                    } else {
+                        let s = 0.2 * h * 0.5f64.powi(c % 4);
+                        let d: [f64; 3] = if c < 4 {
+                            lift
+                        } else {
+                            let u = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
+                            let lu = norm(u).max(1e-3);
+                            u.map(|x| x / lu)
+                        };
+                        let q = [0, 1, 2].map(|j| p0[j] + s * d[j]);
+                        if v < ns {
+                            let q = solid.project(q);
+                            if !solid.same_face(p0, q) {
+                                continue;
+                            }
+                            q
+                        } else if solid.contains(q) {
+                            q
+                        } else {
+                            continue;
+                        }
+                    };
+                    pts[v] = q;
+                    let s = star_score(pts, v);
+                    if s > best.0 {
+                        best = (s, q);
+                    }
+                }
+                pts[v] = best.1;
+                if best.1 != p0 {
+                    moves += 1;
+                    moved_any = true;
+                }
+            }
+        }
+        if !moved_any {
+            break;
+        }
+    }
+    moves
 }
 
 /// Removes slivers whose four vertices are boundary points (index < `ns`) and two of whose faces
@@ -375,15 +510,19 @@ fn peel_flat_boundary_tets(pts: &[[f64; 3]], tets: &mut Vec<[usize; 4]>, ns: usi
         return 0;
     }
     for _pass in 0..50 {
-        let mut faces: HashMap<[usize; 3], u8> = HashMap::with_capacity(2 * tets.len());
+        let mut faces: HashMap<[usize; 3], u8> = HashMap::new();
         let key = |t: &[usize; 4], f: &[usize; 3]| {
             let mut k = f.map(|j| t[j]);
             k.sort_unstable();
             k
         };
+        // Only faces of boundary points can be on the hull: count those alone.
         for t in tets.iter() {
             for f in &crate::mesh::FACES {
-                *faces.entry(key(t, f)).or_insert(0) += 1;
+                let k = key(t, f);
+                if k[2] < ns {
+                    *faces.entry(k).or_insert(0) += 1;
+                }
             }
         }
         let mut surface_edges: HashSet<[usize; 2]> = HashSet::new();

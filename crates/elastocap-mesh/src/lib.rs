@@ -13,7 +13,9 @@
 //!    predicates (`robust`) and a symbolic perturbation for co-spherical points (points on a
 //!    sphere are co-spherical by construction);
 //! 4. sliver removal: vertices of cells with a dihedral angle below 15° or above 155° are moved
-//!    (and flat cells on non-spherical boundaries peeled) until none is left.
+//!    (and flat cells on non-spherical boundaries peeled), first re-triangulating after each
+//!    round, then with the connectivity fixed, until none is left (cones keep a few cells of
+//!    13.5°–15° at their fixed apex; no sliver below [`SLIVER_DIHEDRAL_DEG`] in any solid).
 //!
 //! The accuracy knob is the edge a. The mean edge length is a (±5 %, spread σ ≈ 0.13a), so the
 //! unit ball at a = 0.2 has about 1,000 vertices (gmsh at mesh size 0.2 gives 661 with mean edge

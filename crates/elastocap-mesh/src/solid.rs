@@ -81,6 +81,19 @@ fn seg2(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] + t * d[0], a[1] + t * d[1]]
 }
 
+/// The flat disk of an axisymmetric solid that `x` lies in strictly inside its rim (−1 bottom,
+/// +1 top), or `None` (lateral surface, rim, or off the disks: free points live on the disks only).
+fn cap_face(x: [f64; 3], hh: f64, bottom: f64, top: f64) -> Option<i8> {
+    let rho = x[0].hypot(x[2]);
+    if x[1] == -hh && rho < bottom * (1.0 - 1e-9) {
+        Some(-1)
+    } else if x[1] == hh && rho < top * (1.0 - 1e-9) {
+        Some(1)
+    } else {
+        None
+    }
+}
+
 impl Solid {
     /// Checks every dimension is finite and positive.
     pub fn validate(&self) -> Result<(), Error> {
@@ -416,6 +429,41 @@ impl Solid {
         }
     }
 
+    /// Whether boundary points `p` and `q` lie on the same smooth face, off its sharp edges: a
+    /// free boundary point moved in sliver removal must not land on a rim or edge (next to the
+    /// fixed points there it would make slivers) nor cross onto another face (its triangles
+    /// would cut the edge).
+    pub(crate) fn same_face(&self, p: [f64; 3], q: [f64; 3]) -> bool {
+        // Projections put points on flat faces exactly (y = ±h, x = ±e); keep clear of the
+        // edges by a margin far above rounding.
+        let face = |x: [f64; 3]| -> Option<i8> {
+            match *self {
+                Solid::Ball { .. } => Some(0),
+                Solid::Cuboid { half_extents: e } => {
+                    let on: Vec<usize> = (0..3).filter(|&k| x[k].abs() == e[k]).collect();
+                    let inside =
+                        (0..3).all(|k| on.contains(&k) || x[k].abs() < e[k] * (1.0 - 1e-9));
+                    (on.len() == 1 && inside)
+                        .then(|| (on[0] as i8 + 1) * if x[on[0]] > 0.0 { 1 } else { -1 })
+                }
+                Solid::Cylinder {
+                    half_height: hh,
+                    radius: r,
+                } => cap_face(x, hh, r, r),
+                Solid::Cone {
+                    half_height: hh,
+                    radius: r,
+                } => cap_face(x, hh, r, 0.0),
+                Solid::TruncatedCone {
+                    half_height: hh,
+                    bottom_radius: a,
+                    top_radius: b,
+                } => cap_face(x, hh, a, b),
+            }
+        };
+        matches!((face(p), face(q)), (Some(f), Some(g)) if f == g)
+    }
+
     /// Area of the boundary left to free (relaxed) points: all of it for ball and cuboid, the
     /// flat disks for axisymmetric solids (their lateral surface is covered by rings).
     pub(crate) fn free_area(&self) -> f64 {
@@ -624,6 +672,44 @@ mod tests {
                 assert!(s.boundary_distance(p) < 1e-12, "{s:?} {p:?}");
             }
         }
+    }
+
+    #[test]
+    fn same_face_keeps_free_points_off_rims_and_edges() {
+        let f = Solid::TruncatedCone {
+            half_height: 0.5,
+            bottom_radius: 0.8,
+            top_radius: 0.3,
+        };
+        let cyl = Solid::Cylinder {
+            half_height: 0.5,
+            radius: 0.8,
+        };
+        let cone = Solid::Cone {
+            half_height: 0.5,
+            radius: 0.8,
+        };
+        for s in [f, cyl, cone] {
+            // A disk point moved within the disk and projected back: same face (the projections
+            // of parry and of our frustum put it at y = −h exactly).
+            let p = [0.2, -0.5, 0.1];
+            let q = s.project([0.25, -0.45, 0.05]);
+            assert!(s.same_face(p, q), "{s:?} {q:?}");
+            // Pushed past the rim it lands on the rim or the side: refused.
+            let q = s.project([0.9, -0.5, 0.0]);
+            assert!(!s.same_face(p, q), "{s:?} {q:?}");
+        }
+        // Top disk against bottom disk.
+        assert!(!cyl.same_face([0.1, -0.5, 0.0], [0.1, 0.5, 0.0]));
+        let b = Solid::Cuboid {
+            half_extents: [1.0, 0.5, 0.3],
+        };
+        assert!(b.same_face([0.2, 0.5, 0.1], b.project([0.3, 0.6, 0.0])));
+        // Onto the edge y = 0.5, z = 0.3, or onto the opposite face.
+        assert!(!b.same_face([0.2, 0.5, 0.1], b.project([0.3, 0.6, 0.4])));
+        assert!(!b.same_face([0.2, 0.5, 0.1], [0.2, -0.5, 0.1]));
+        let ball = Solid::Ball { radius: 1.0 };
+        assert!(ball.same_face([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]));
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! Meshes of the other convex solids.
 
-use elastocap_mesh::{Solid, mesh_solid};
+use elastocap_mesh::{SLIVER_DIHEDRAL_DEG, Solid, mesh_solid};
 
 #[test]
 fn cuboid_volume_is_exact_and_boundary_on_the_faces() {
@@ -19,12 +19,10 @@ fn cuboid_volume_is_exact_and_boundary_on_the_faces() {
     assert_eq!(m.quality().slivers, 0);
 }
 
-#[test]
-fn axisymmetric_solids() {
-    // Polygonal rims of m ≈ 2πr/a sides and faceted lateral surfaces lose a relative volume of
-    // order (a/r)²/6 (inscribed polygon); bound it by (a/r_min)².
-    let a = 0.2;
-    for (s, r_min) in [
+/// The axisymmetric solids of the tests: cylinder, cone, and a frustum like the
+/// feature-sharpening bodies of Fig. 1f; with the smallest radius, for the volume bound.
+fn axisymmetric() -> [(Solid, f64); 3] {
+    [
         (
             Solid::Cylinder {
                 half_height: 0.7,
@@ -47,28 +45,68 @@ fn axisymmetric_solids() {
             },
             0.4,
         ),
-    ] {
-        let m = mesh_solid(&s, a, 2).unwrap();
-        let t = m.topology().unwrap();
-        assert_eq!(t.surface_euler_characteristic(), 2, "{s:?}");
-        let deficit = 1.0 - m.volume() / s.volume();
-        assert!(
-            deficit > 0.0 && deficit < (a / r_min) * (a / r_min),
-            "{s:?}: {deficit}"
-        );
-        for &i in &t.boundary_vertices {
-            // parry's and our projections: rounding of O(1) coordinates.
-            assert!(s.boundary_distance(m.vertices[i]) < 1e-14, "{s:?}");
-        }
-        let q = m.quality();
-        // Few slivers survive where the rims meet the disks; none nearly flat.
-        assert!(
-            q.slivers * 100 <= m.tets.len(),
-            "{s:?}: {} slivers of {}",
-            q.slivers,
-            m.tets.len()
-        );
-        assert!(q.min_dihedral_deg > 1.0, "{s:?}: {}", q.min_dihedral_deg);
+    ]
+}
+
+/// Smallest dihedral angle we require (degrees). Measured with the default options over
+/// a = 0.15 and 0.2, seeds 1–4, for these solids and a second set (cylinder h = 0.8, r = 0.5;
+/// cone h = 0.8, r = 0.6; frustum h = 1, radii 0.8 and 0.3): no sliver, dihedral angles
+/// 13.6°–157.5° (cylinders and frustums 14.4°–155.6°; the cones' worst cells sit at the fixed
+/// apex). Before the fixed-connectivity polish (12 re-triangulating rounds alone) the same
+/// meshes kept 0–5 slivers each, smallest angle 5.6° (cylinder), 6.1° (frustum), 9.4° (cone).
+const MIN_DIHEDRAL_DEG: f64 = 13.0;
+/// Largest dihedral angle we require (degrees), against the measured 157.5° above.
+const MAX_DIHEDRAL_DEG: f64 = 160.0;
+
+/// Volume, boundary exactness, topology and quality of one axisymmetric mesh.
+fn check_axisymmetric(s: Solid, r_min: f64, a: f64, seed: u64) {
+    let m = mesh_solid(&s, a, seed).unwrap();
+    let t = m.topology().unwrap();
+    assert_eq!(t.surface_euler_characteristic(), 2, "{s:?}");
+    // Polygonal rims of m ≈ 2πr/a sides and faceted lateral surfaces lose a relative volume of
+    // order (a/r)²/6 (inscribed polygon); bound it by (a/r_min)².
+    let deficit = 1.0 - m.volume() / s.volume();
+    assert!(
+        deficit > 0.0 && deficit < (a / r_min) * (a / r_min),
+        "{s:?} a = {a}: {deficit}"
+    );
+    for &i in &t.boundary_vertices {
+        // parry's and our projections, rotations of rim points about the axis: rounding of
+        // O(1) coordinates.
+        assert!(s.boundary_distance(m.vertices[i]) < 1e-14, "{s:?}");
+    }
+    let q = m.quality();
+    assert_eq!(q.slivers, 0, "{s:?} a = {a} seed {seed}");
+    assert!(
+        q.min_dihedral_deg >= MIN_DIHEDRAL_DEG.max(SLIVER_DIHEDRAL_DEG)
+            && q.max_dihedral_deg <= MAX_DIHEDRAL_DEG,
+        "{s:?} a = {a} seed {seed}: dihedral angles {}°..{}°",
+        q.min_dihedral_deg,
+        q.max_dihedral_deg
+    );
+}
+
+#[test]
+fn cylinder_no_slivers() {
+    let (s, r) = axisymmetric()[0];
+    for (a, seed) in [(0.2, 1), (0.2, 2), (0.15, 3)] {
+        check_axisymmetric(s, r, a, seed);
+    }
+}
+
+#[test]
+fn cone_no_slivers() {
+    let (s, r) = axisymmetric()[1];
+    for (a, seed) in [(0.2, 1), (0.2, 2), (0.15, 3)] {
+        check_axisymmetric(s, r, a, seed);
+    }
+}
+
+#[test]
+fn truncated_cone_no_slivers() {
+    let (s, r) = axisymmetric()[2];
+    for (a, seed) in [(0.2, 1), (0.2, 2), (0.15, 3)] {
+        check_axisymmetric(s, r, a, seed);
     }
 }
 
