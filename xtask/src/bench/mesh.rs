@@ -3,7 +3,10 @@
 //! 4πR³/3, which scales as 3a²/(8R²)), with quality figures in the note; the Delaunay
 //! tetrahedralisation alone on the same points; and with `--python` gmsh
 //! (scripts/bench/gmsh_ball.py) on the same ball and sizes, its meshes read back with
-//! `TetMesh::read_msh` so both get identical quality measures.
+//! `TetMesh::read_msh` so both get identical quality measures. gmsh's size and our a are not the
+//! same length (at 0.2 gmsh's mean edge is 1.24 × its size, ours 1.02 a, so gmsh has 35 % fewer
+//! vertices); for a fair comparison gmsh also runs at the size matched to our vertex count at
+//! a = 0.2 and 0.1, s = a·(N_gmsh(a)/N_ours(a))^{1/3} (one rescaling; the note gives both counts).
 
 use super::{BenchOpts, Row, time_per_call};
 use elastocap_mesh::{MeshOptions, Solid, TetMesh, delaunay, mesh_solid_with};
@@ -57,6 +60,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     let exact = 4.0 / 3.0 * std::f64::consts::PI;
     let ball = Solid::Ball { radius: 1.0 };
     let mut rows = Vec::new();
+    let mut counts = Vec::new();
     for &a in sizes {
         // Large meshes take seconds: time one run; small ones by time_per_call.
         let t0 = Instant::now();
@@ -69,6 +73,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         } else {
             once
         };
+        counts.push((a, m.vertices.len()));
         let err = 1.0 - m.volume() / exact;
         let note = format!(
             "{}; slivers before removal {} ({} rounds); estimate 3a²/8 = {:.2e}",
@@ -107,7 +112,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         ));
     }
     if opts.python {
-        match gmsh(sizes, &ball) {
+        match gmsh(sizes, &counts, &ball) {
             Ok(mut r) => rows.append(&mut r),
             Err(e) => rows.push(row(
                 "gmsh 3-D Delaunay (Python gmsh)",
@@ -122,9 +127,13 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     Ok(rows)
 }
 
+/// Our edges at which gmsh also runs at the size matched to our vertex count.
+const MATCHED: [f64; 2] = [0.2, 0.1];
+
 /// Runs scripts/bench/gmsh_ball.py in target/bench-venv (created on demand, `pip install gmsh
-/// meshio`); it also reads one of our VTU files with meshio.
-fn gmsh(sizes: &[f64], ball: &Solid) -> anyhow::Result<Vec<Row>> {
+/// meshio`) at the sizes a, then at the sizes matched to our vertex counts `counts` (a, N) at
+/// [`MATCHED`]; it also reads one of our VTU files with meshio.
+fn gmsh(sizes: &[f64], counts: &[(f64, usize)], ball: &Solid) -> anyhow::Result<Vec<Row>> {
     let out_dir = super::python::root().join("target/bench-gmsh");
     std::fs::create_dir_all(&out_dir)?;
     let ours = mesh_solid_with(ball, 0.2, 1, &MeshOptions::default())?.0;
@@ -157,7 +166,18 @@ fn gmsh(sizes: &[f64], ball: &Solid) -> anyhow::Result<Vec<Row>> {
             mi["cell_data"], mi["point_data"]
         ),
     ));
-    for r in v["gmsh"].as_array().cloned().unwrap_or_default() {
+    let runs = v["gmsh"].as_array().cloned().unwrap_or_default();
+    // Matched sizes from the first run's counts: N ∝ s⁻³ in the bulk.
+    let mut matched = Vec::new();
+    for &(a, n_ours) in counts.iter().filter(|(a, _)| MATCHED.contains(a)) {
+        let n_gmsh = runs
+            .iter()
+            .find(|r| r["a"].as_f64() == Some(a))
+            .and_then(|r| r["nodes"].as_f64())
+            .ok_or_else(|| anyhow::anyhow!("gmsh gave no mesh at size {a}"))?;
+        matched.push((a, n_ours, a * (n_gmsh / n_ours as f64).cbrt()));
+    }
+    for r in &runs {
         let a = r["a"].as_f64().unwrap_or(f64::NAN);
         let seconds = r["seconds"].as_f64().unwrap_or(f64::NAN);
         let path = r["path"].as_str().unwrap_or_default().to_string();
@@ -169,6 +189,35 @@ fn gmsh(sizes: &[f64], ball: &Solid) -> anyhow::Result<Vec<Row>> {
             VOLUME_ERROR,
             seconds,
             format!("{}; read back with TetMesh::read_msh", describe(&m, a)?),
+        ));
+    }
+    if matched.is_empty() {
+        return Ok(rows);
+    }
+    let args: Vec<String> = std::iter::once(out_dir.display().to_string())
+        .chain(matched.iter().map(|m| format!("{:.6}", m.2)))
+        .collect();
+    let v = super::python::run_json(
+        &[("gmsh", "gmsh"), ("meshio", "meshio")],
+        "scripts/bench/gmsh_ball.py",
+        &args,
+    )?;
+    let runs = v.as_array().cloned().unwrap_or_default();
+    for (&(a, n_ours, size), r) in matched.iter().zip(&runs) {
+        let seconds = r["seconds"].as_f64().unwrap_or(f64::NAN);
+        let path = r["path"].as_str().unwrap_or_default().to_string();
+        let m = TetMesh::read_msh(&path)?;
+        // Edge statistics in units of our a, so the edge columns compare at equal density.
+        rows.push(row(
+            "gmsh, size matched to our vertex count at edge a (Python gmsh, OCC sphere)",
+            a,
+            1.0 - m.volume() / exact,
+            VOLUME_ERROR,
+            seconds,
+            format!(
+                "gmsh size {size:.4} = a·(N_gmsh(a)/N_ours)^(1/3), N_ours = {n_ours}; {}",
+                describe(&m, a)?
+            ),
         ));
     }
     Ok(rows)
