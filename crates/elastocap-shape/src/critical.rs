@@ -18,10 +18,14 @@ pub struct CriticalPoint {
     pub parameter: f64,
     /// $\tilde\gamma_R^*$.
     pub gamma_r: f64,
-    /// $A_4 = u$ there (positive: the critical point is stable).
+    /// $A_4 = u$ there, the quartic Taylor coefficient of $\tilde F$ about the critical stretch
+    /// (positive: the critical point is stable).
     pub a4: f64,
     /// Iterations of the root finder.
     pub iterations: usize,
+    /// The critical stretch $\lambda$ (1 for the sphere's critical point; off 1 for the
+    /// critical end point of [`critical_end_point_along`]).
+    pub lambda: f64,
 }
 
 /// The critical point of the family `make(p)` (each with $\lambda_0 = 1$; its $\tilde\gamma_R$ is
@@ -74,6 +78,152 @@ pub fn critical_point_along<M: StrainEnergy>(
         gamma_r: g,
         a4,
         iterations: root.iterations,
+        lambda: 1.0,
+    })
+}
+
+/// The critical end point of the first-order line of a family `make(p)` with initial
+/// anisotropy $\lambda_0 \ne 1$ (Fig. 3f): the point in ($p$, $\tilde\gamma_R$) where
+/// $\tilde F' = \tilde F'' = \tilde F''' = 0$ at one stretch $\lambda_c$.
+///
+/// With $\tilde F = P + \tilde\gamma_R S$, $\tilde F' = 0$ gives $\tilde\gamma_R = -P'/S'$ and
+/// $\tilde F'' = 0$ becomes $\psi = P''S' - P'S'' = 0$ (the spinodals); $\tilde F''' = 0$ is then
+/// $\psi' = 0$: the end point is the cusp where the two spinodals of the line merge. It is
+/// solved by Newton in $(\lambda, p)$ on $\psi = \psi' = 0$ (exact $\lambda$-derivatives, central
+/// differences in $p$), continued in $\lambda_0$ from the sphere's critical point
+/// ([`critical_point_along`] on `[p_lo, p_hi]` with $\lambda_0 = 1$), starting from the Landau
+/// solution of Eq. LandauFreeEnergy with $h$: $w = (16u^2h)^{1/3}$, $r = 3w^2/(8u)$,
+/// $\epsilon_c = w/(4u)$ (so the end point leaves the critical point like $h^{1/3}$).
+///
+/// `Err(InvalidParameter)` for $\lambda_0 = 1$ (use [`critical_point_along`]) or when the end
+/// point's body is invalid (e.g. $\tilde\alpha$ outside $[0, 1]$: the end point has left the
+/// physical range), `Err(NotConverged)` if the continuation fails.
+///
+/// ```
+/// use elastocap_shape::{critical_end_point_along, Ellipsoid, MooneyRivlin};
+/// let make = |a| Ellipsoid { material: MooneyRivlin { alpha: a }, kappa_r: 0.3, gamma_r: 0.0, lambda0: 0.99999 };
+/// let c = critical_end_point_along(make, 0.0, 1.0, 1e-13).unwrap();
+/// let mut e = make(c.parameter);
+/// e.gamma_r = c.gamma_r;
+/// let d = e.derivatives(c.lambda);
+/// assert!(d[1].abs() < 1e-12 && d[2].abs() < 1e-10 && d[3].abs() < 1e-8);
+/// ```
+pub fn critical_end_point_along<M: StrainEnergy>(
+    make: impl Fn(f64) -> Ellipsoid<M>,
+    p_lo: f64,
+    p_hi: f64,
+    tol: f64,
+) -> Result<CriticalPoint, Error> {
+    let target = make(p_lo).lambda0;
+    if target == 1.0 {
+        return Err(Error::InvalidParameter {
+            name: "lambda0",
+            value: target,
+            allowed: "lambda0 != 1 (the sphere's critical point: critical_point_along)",
+        });
+    }
+    let at = |p: f64, l0: f64| {
+        let mut e = make(p);
+        e.gamma_r = 0.0;
+        e.lambda0 = l0;
+        e
+    };
+    let sym = critical_point_along(|p| at(p, 1.0), p_lo, p_hi, 1e-15)?;
+    // Landau start at a small anisotropy: the end point is within O(h^{1/3}) of the critical
+    // point there, inside Newton's basin. (r, w) are solved for (p, γ̃) with h, u held fixed.
+    let hp = |p: f64| 1e-6 * p.abs().max(1.0);
+    let coeffs = |p: f64, l0: f64| {
+        let e = at(p, l0);
+        let (pp, ss) = e.parts(crate::Tps::<5>::variable(1.0));
+        (pp.c, ss.c)
+    };
+    // Start at |λ₀ − 1| = 1e-7: ε_c ~ 4e-3 there, large enough for ψ (~ε²) to be resolved.
+    let mut t = (1e-7 / (target - 1.0).abs()).min(1.0);
+    let mut l0 = 1.0 + (target - 1.0) * t;
+    let (pc, sc) = coeffs(sym.parameter, l0);
+    let (h, u) = (-(pc[1] + sym.gamma_r * sc[1]), pc[4] + sym.gamma_r * sc[4]);
+    let w = (16.0 * u * u * h).cbrt();
+    let (r_want, w_want) = (3.0 * w * w / (8.0 * u), w);
+    let (mut p, mut g) = (sym.parameter, sym.gamma_r);
+    for _ in 0..20 {
+        let res = |p: f64, g: f64| {
+            let (pc, sc) = coeffs(p, l0);
+            (pc[2] + g * sc[2] - r_want, -(pc[3] + g * sc[3]) - w_want)
+        };
+        let (f1, f2) = res(p, g);
+        let d = hp(p);
+        let ((a1, a2), (b1, b2)) = (res(p + d, g), res(p - d, g));
+        let (j11, j21) = ((a1 - b1) / (2.0 * d), (a2 - b2) / (2.0 * d));
+        let (_, sc) = coeffs(p, l0);
+        let (j12, j22) = (sc[2], -sc[3]);
+        let det = j11 * j22 - j12 * j21;
+        let (dp, dg) = ((f1 * j22 - f2 * j12) / det, (j11 * f2 - j21 * f1) / det);
+        if !(dp.is_finite() && dg.is_finite()) {
+            break;
+        }
+        p -= dp;
+        g -= dg;
+        if dp.abs() < 1e-14 && dg.abs() < 1e-14 {
+            break;
+        }
+    }
+    let mut lam = 1.0 + w / (4.0 * u);
+    // Newton in (λ, p) on ψ = ψ' = 0.
+    let newton = |lam: f64, p: f64, l0: f64| -> Option<(f64, f64, usize)> {
+        let (mut lam, mut p) = (lam, p);
+        let mut last = f64::INFINITY;
+        for it in 1..=60 {
+            let (f, f1, f2, ..) = crate::phase::psi(&at(p, l0), lam);
+            let d = hp(p);
+            let (fa, fa1, ..) = crate::phase::psi(&at(p + d, l0), lam);
+            let (fb, fb1, ..) = crate::phase::psi(&at(p - d, l0), lam);
+            let (fp, f1p) = ((fa - fb) / (2.0 * d), (fa1 - fb1) / (2.0 * d));
+            let det = f1 * f1p - fp * f2;
+            let dl = (f * f1p - fp * f1) / det;
+            let dp = (f1 * f1 - f2 * f) / det;
+            if !(dl.is_finite() && dp.is_finite()) {
+                return None;
+            }
+            lam -= dl.clamp(-0.1 * lam, 0.1 * lam);
+            p -= dp;
+            let size = (dl / lam).abs().max(dp.abs() / p.abs().max(1.0));
+            // Converged, or at the rounding floor of ψ (O(ε²) near the sphere: ~1e-10 in p).
+            if size <= tol || (size < 1e-8 && size >= 0.5 * last) {
+                return Some((lam, p, it));
+            }
+            last = size;
+        }
+        None
+    };
+    let mut iterations = 0;
+    let mut step = t;
+    loop {
+        let Some((l, pn, it)) = newton(lam, p, l0) else {
+            return Err(Error::NotConverged {
+                iterations,
+                residual: t,
+            });
+        };
+        lam = l;
+        p = pn;
+        iterations += it;
+        if t >= 1.0 {
+            break;
+        }
+        step *= 4.0;
+        t = (t + step).min(1.0);
+        l0 = 1.0 + (target - 1.0) * t;
+    }
+    let mut e = make(p);
+    e.validate()?;
+    let (_, _, _, _, g, _) = crate::phase::psi(&e, lam);
+    e.gamma_r = g;
+    Ok(CriticalPoint {
+        parameter: p,
+        gamma_r: g,
+        a4: e.taylor::<5>(lam)[4],
+        iterations,
+        lambda: lam,
     })
 }
 

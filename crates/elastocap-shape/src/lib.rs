@@ -28,7 +28,10 @@ mod near_critical;
 mod phase;
 mod tps;
 
-pub use critical::{CriticalPoint, critical_point, critical_point_along, gent_critical_point};
+pub use critical::{
+    CriticalPoint, critical_end_point_along, critical_point, critical_point_along,
+    gent_critical_point,
+};
 pub use cylinder::{Cone, CylinderConvention, cylinder_stretch};
 pub use ellipsoid::{
     Ellipsoid, GentEllipsoid, Landau, MooneyRivlinEllipsoid, ellipsoid_area, ellipsoid_bending,

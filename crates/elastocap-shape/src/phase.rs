@@ -343,7 +343,7 @@ pub fn first_order_point<M: StrainEnergy>(
     None
 }
 
-fn psi(e: &Ellipsoid<impl StrainEnergy>, x: f64) -> (f64, f64, f64, f64, f64, f64) {
+pub(crate) fn psi(e: &Ellipsoid<impl StrainEnergy>, x: f64) -> (f64, f64, f64, f64, f64, f64) {
     let (p, s) = e.parts(Tps::<6>::variable(x));
     let d = |t: &Tps<6>, k: usize| t.derivative(k);
     let (p1, p2, p3, p4, p5) = (d(&p, 1), d(&p, 2), d(&p, 3), d(&p, 4), d(&p, 5));

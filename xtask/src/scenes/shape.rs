@@ -501,7 +501,62 @@ fn fig3f(ctx: &mut Ctx) -> anyhow::Result<()> {
     data.insert("ising_cut".into(), d.data);
     charts.insert(0, d.chart);
     ctx.data("diagrams", data);
-    plot::save(ctx, "", 1, 3, &charts)
+    charts.push(end_point_path(ctx, as_, gs)?);
+    plot::save(ctx, "", 2, 2, &charts)
+}
+
+/// The split critical points: for λ₀ ≠ 1 the critical point becomes the end point of the single
+/// first-order line (F' = F'' = F''' = 0), leaving (α̃*, γ̃_R*) like (λ₀ − 1)^{1/3}; at
+/// λ₀ = 1.05 and 0.95 it has already left α̃ ∈ [0, 1], so the path is drawn for small |λ₀ − 1|.
+fn end_point_path(ctx: &mut Ctx, as_: f64, gs: f64) -> anyhow::Result<Chart> {
+    let m = if ctx.quick { 8 } else { 40 };
+    let deltas: Vec<f64> = (0..=m)
+        .map(|i| 1e-7 * (2e-3f64 / 1e-7).powf(i as f64 / m as f64))
+        .collect();
+    ctx.param(
+        "end_point_lambda0_minus_1",
+        json!({"from": deltas[0], "to": deltas[m], "points": m + 1}),
+    );
+    let mut chart = Chart::new(
+        "f  critical end points (α̃_c, |γ̃_R,c|) for λ₀ = 1 ± δ",
+        Axis::lin("α̃").range(0.0, 1.0),
+        Axis::lin("|γ̃_R|").range(2.99, 3.06),
+    );
+    chart.legend = Legend::LowerLeft;
+    let mut data = serde_json::Map::new();
+    for (i, (tag, sign)) in [("lambda0_above_1", 1.0), ("lambda0_below_1", -1.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let pts: Vec<(f64, f64, f64)> = deltas
+            .iter()
+            .filter_map(|&d| {
+                let l0 = 1.0 + sign * d;
+                elastocap_shape::critical_end_point_along(mr(KAPPA, l0), 0.0, 1.0, 1e-13)
+                    .ok()
+                    .map(|c| (l0, c.parameter, -c.gamma_r))
+            })
+            .collect();
+        let label = if sign > 0.0 { "λ₀ > 1" } else { "λ₀ < 1" };
+        chart = chart.with(Series::line(
+            label,
+            pts.iter().map(|p| (p.1, p.2)).collect(),
+            color(i),
+        ));
+        data.insert(
+            tag.into(),
+            json!({"lambda0": pts.iter().map(|p| p.0).collect::<Vec<_>>(),
+                   "alpha": pts.iter().map(|p| p.1).collect::<Vec<_>>(),
+                   "abs_gamma_r": pts.iter().map(|p| p.2).collect::<Vec<_>>()}),
+        );
+    }
+    chart = chart.with(Series::points(
+        "critical point (λ₀ = 1)",
+        vec![(as_, -gs)],
+        RGBColor(220, 30, 30),
+    ));
+    ctx.data("critical_end_points", data);
+    Ok(chart)
 }
 
 fn fig_varying_kappa(ctx: &mut Ctx) -> anyhow::Result<()> {

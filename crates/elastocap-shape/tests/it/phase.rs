@@ -340,3 +340,47 @@ fn series_continuation_agrees_with_the_full_energy_solvers() {
     }
     assert!(checked >= 8, "{checked}");
 }
+
+#[test]
+fn critical_end_point_obeys_the_landau_scaling() {
+    // Eq. LandauFreeEnergy with h: F' = F'' = F''' = 0 at r = 3w²/(8u), h = w³/(16u²),
+    // ε_c = w/(4u); corrections are O(ε_c) ~ (λ₀ − 1)^{1/3}: 4e-3 at λ₀ − 1 = ±1e-7.
+    for l0 in [1.0 + 1e-7, 1.0 - 1e-7] {
+        let make = mr(0.3, l0);
+        let c = elastocap_shape::critical_end_point_along(&make, 0.0, 1.0, 1e-13).unwrap();
+        let mut e = make(c.parameter);
+        e.gamma_r = c.gamma_r;
+        let d = e.derivatives(c.lambda);
+        assert!(
+            d[1].abs() < 1e-12 && d[2].abs() < 1e-10 && d[3].abs() < 1e-8,
+            "{d:?}"
+        );
+        let l = e.landau();
+        let eps = c.lambda - 1.0;
+        assert!(eps.abs() > 1e-4 && eps.abs() < 1e-2, "{eps}");
+        assert!(
+            (l.r * l.u / (l.w * l.w) - 3.0 / 8.0).abs() < 10.0 * eps.abs(),
+            "{l:?}"
+        );
+        assert!(
+            (l.h * l.u * l.u / l.w.powi(3) - 1.0 / 16.0).abs() < 2.0 * eps.abs(),
+            "{l:?}"
+        );
+        assert!(
+            (eps * 4.0 * l.u / l.w - 1.0).abs() < 20.0 * eps.abs(),
+            "{l:?}"
+        );
+        // It is the end of the first-order line: just beyond it (towards the sphere's critical
+        // point) a pancake and a worm coexist, so the line continues on that side.
+        let (_, a_star) = critical_point(0.3).unwrap();
+        assert!((c.parameter - a_star).abs() < 0.05);
+    }
+    // λ₀ = 1 is the symmetric case of `critical_point_along`.
+    assert!(elastocap_shape::critical_end_point_along(mr(0.3, 1.0), 0.0, 1.0, 1e-13).is_err());
+    // At λ₀ = 1.05 the end point has left the physical range α̃ ∈ [0, 1].
+    let e = elastocap_shape::critical_end_point_along(mr(0.3, 1.05), 0.0, 1.0, 1e-13);
+    assert!(matches!(
+        e,
+        Err(elastocap_shape::Error::InvalidParameter { name: "alpha", .. })
+    ));
+}
