@@ -661,7 +661,10 @@ fn boundary_points(
     let nf = pts.len();
     // Hexagonal packing at spacing h has √3/2·h² of area per point.
     let target = (solid.free_area() / (0.75f64.sqrt() * h * h)).round() as usize;
-    let target = target.saturating_sub(nf / 4).max(4);
+    // Feature points on the edge of the free area take part of it: a quarter each on the
+    // cuboid's edges and corners, half on a rim, all of a disk centre.
+    let taken: f64 = pts.iter().map(|&p| solid.free_area_share(p)).sum();
+    let target = (target as f64 - taken).round().max(4.0) as usize;
     let half = solid.half_box();
     let r_min = 0.75 * h;
     let mut grid = Grid::new(half, h);

@@ -479,6 +479,29 @@ impl Solid {
         }
     }
 
+    /// How much of a free-area point's share (√3/2·h²) the feature point `p` takes: ¼ on the
+    /// cuboid's edges and corners (the factor its spacing targets were tuned with), ½ on the
+    /// rim of a disk (half its hexagon lies on the disk), 1 at a disk centre, 0 on the lateral
+    /// rings and the apex (not on the free area).
+    pub(crate) fn free_area_share(&self, p: [f64; 3]) -> f64 {
+        let disk = |hh: f64, bottom: bool, top: bool| {
+            let on = (bottom && p[1] == -hh) || (top && p[1] == hh);
+            match (on, p[0] == 0.0 && p[2] == 0.0) {
+                (false, _) => 0.0,
+                (true, true) => 1.0,
+                (true, false) => 0.5,
+            }
+        };
+        match *self {
+            Solid::Ball { .. } => 0.0,
+            Solid::Cuboid { .. } => 0.25,
+            Solid::Cylinder { half_height, .. } | Solid::TruncatedCone { half_height, .. } => {
+                disk(half_height, true, true)
+            }
+            Solid::Cone { half_height, .. } => disk(half_height, true, false),
+        }
+    }
+
     /// A uniform random point of the part of the boundary that [`Solid::free_area`] measures.
     pub(crate) fn sample_free(&self, rng: &mut impl Rng) -> [f64; 3] {
         let disk = |rng: &mut dyn rand::RngCore, r: f64, y: f64| {

@@ -50,12 +50,13 @@ fn axisymmetric() -> [(Solid, f64); 3] {
 
 /// Smallest dihedral angle we require (degrees). Measured with the default options over
 /// a = 0.15 and 0.2, seeds 1–4, for these solids and a second set (cylinder h = 0.8, r = 0.5;
-/// cone h = 0.8, r = 0.6; frustum h = 1, radii 0.8 and 0.3): no sliver, dihedral angles
-/// 13.6°–157.5° (cylinders and frustums 14.4°–155.6°; the cones' worst cells sit at the fixed
-/// apex). Before the fixed-connectivity polish (12 re-triangulating rounds alone) the same
-/// meshes kept 0–5 slivers each, smallest angle 5.6° (cylinder), 6.1° (frustum), 9.4° (cone).
+/// cone h = 0.8, r = 0.6; frustum h = 1, radii 0.8 and 0.3), 48 meshes: no sliver; cylinders
+/// and frustums 15.0°–155.0°, cones 13.8°–164.1° (their worst cells are boundary cells at the
+/// fixed apex; the cone tested here 14.2°–156.4°). Before the disks were sampled at full
+/// density and the fixed-connectivity polish was added, the same meshes kept 0–5 slivers each,
+/// smallest angle 5.6° (cylinder), 6.1° (frustum), 9.4° (cone).
 const MIN_DIHEDRAL_DEG: f64 = 13.0;
-/// Largest dihedral angle we require (degrees), against the measured 157.5° above.
+/// Largest dihedral angle we require (degrees), against the measured 156.4° above.
 const MAX_DIHEDRAL_DEG: f64 = 160.0;
 
 /// Volume, boundary exactness, topology and quality of one axisymmetric mesh.
