@@ -32,10 +32,13 @@ use rand_chacha::ChaCha8Rng;
 /// The largest mesh we agree to build (estimated vertices); about 1 GB of working memory.
 pub const MAX_VERTICES: usize = 5_000_000;
 
-/// Volume per interior vertex in units of a³, for the size estimate that guards against absurd
-/// requests (measured: 0.65 a³ for the unit ball at a = 0.05; the density itself is set by
-/// [`POISSON_RADIUS`], calibrated so the mean edge is a, see the edge-length test).
-const VOLUME_PER_VERTEX: f64 = 0.62;
+/// Volume per interior vertex in units of a³ (the density itself is set by [`POISSON_RADIUS`],
+/// calibrated so the mean edge is a, see the edge-length test). With [`INTERIOR_INSET`] and the
+/// hexagonal density √3/2·a² per boundary vertex it predicts the vertex counts of ball, cuboid,
+/// cylinder, cone and frustum meshes at a = 0.07–0.3 within −4 % … +7 % (fitted to them).
+const VOLUME_PER_VERTEX: f64 = 0.65;
+/// Thickness of the boundary layer without interior vertices, in units of a.
+const INTERIOR_INSET: f64 = 0.32;
 /// Poisson-disk radius of interior points in units of a (sets the density before smoothing).
 const POISSON_RADIUS: f64 = 0.70;
 /// Interior points keep at least this distance from the boundary, in units of a (a regular
@@ -43,6 +46,10 @@ const POISSON_RADIUS: f64 = 0.70;
 const BOUNDARY_GAP: f64 = 0.55;
 
 /// Settings of the mesher; the defaults are what [`ball`] and [`mesh_solid`] use.
+///
+/// The accuracy knob, the mean edge a, is an argument of [`mesh_solid_with`], not a setting;
+/// to ask for a vertex count instead, pass `edge_for_vertices(solid, n)?` ([`edge_for_vertices`],
+/// within −4 % … +7 % of n).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeshOptions {
     /// Repulsion sweeps on the boundary.
@@ -101,6 +108,14 @@ pub struct MeshReport {
 /// typical edge length `edge` (the a of the paper's Methods, "Microscopic Model"; R = 1,
 /// a = 0.2 there), deterministic for a given `seed`.
 ///
+/// `edge` is the mean edge length: measured ⟨ℓ⟩ = 1.02a with spread σ ≈ 0.14a at a = 0.2 (within
+/// 5 % of a for a = 0.05–0.3). The vertex count follows from it, N ≈ 4πR²/(√3/2·a²) +
+/// (4πR³/3 − 0.32·a·4πR²)/(0.65·a³) ([`estimate_vertices`]): the unit ball has 1,017 vertices
+/// at a = 0.2 (363 on the surface), 7,526 at a = 0.1, 57,563 at a = 0.05. Meshers that take a
+/// "mesh size" need not mean the mean edge: gmsh at size 0.2 gives 661 vertices with mean edge
+/// 1.24 × 0.2. For a vertex count instead of an edge use [`edge_for_vertices`] (about 650
+/// vertices: a ≈ 0.234).
+///
 /// Boundary vertices lie on the sphere to rounding; the volume falls short of 4πR³/3 by the
 /// caps cut off by the flat boundary triangles, relative error ≈ 3⟨s²⟩/(8R²) for surface edges s.
 ///
@@ -133,10 +148,73 @@ pub fn mesh_solid(solid: &Solid, edge: f64, seed: u64) -> Result<TetMesh, Error>
     mesh_solid_with(solid, edge, seed, &MeshOptions::default()).map(|(m, _)| m)
 }
 
-/// Estimated vertex count of a mesh of `solid` at edge `edge`.
+/// Estimated vertex count of a mesh of `solid` at edge `edge`: boundary vertices at the
+/// hexagonal density, interior ones filling the solid but a layer 0.32a thick,
+///
+/// N(a) ≈ A/(√3/2·a²) + max(V − 0.32·a·A, 0)/(0.65·a³),
+///
+/// for boundary area A and volume V; within −4 % … +7 % of the meshes built (measured for all
+/// solids at a = 0.07–0.3). The unit ball at a = 0.2: 363 + 651 ≈ 1,014 (1,017 built, seed 1).
+///
+/// ```
+/// use elastocap_mesh::{Solid, estimate_vertices};
+/// let n = estimate_vertices(&Solid::Ball { radius: 1.0 }, 0.2);
+/// assert!((n - 1014.0).abs() < 1.0, "{n}");
+/// ```
 pub fn estimate_vertices(solid: &Solid, edge: f64) -> f64 {
-    solid.volume() / (VOLUME_PER_VERTEX * edge.powi(3))
-        + solid.area() / (0.75f64.sqrt() * edge * edge)
+    let (v, a) = (solid.volume(), solid.area());
+    a / (0.75f64.sqrt() * edge * edge)
+        + (v - INTERIOR_INSET * edge * a).max(0.0) / (VOLUME_PER_VERTEX * edge.powi(3))
+}
+
+/// The edge a at which a mesh of `solid` has about `vertices` vertices: the inverse of
+/// [`estimate_vertices`] (so within −4 % … +7 %), for asking for a vertex count instead of an
+/// edge, e.g. `mesh_solid(&s, edge_for_vertices(&s, 650)?, seed)`. The unit ball with about
+/// 650 vertices (the count the brief quoted for a = 0.2) needs a ≈ 0.234, since our mean edge
+/// is a (gmsh's mean edge is 1.24 × its size, hence its 661 vertices at size 0.2).
+///
+/// Errors: an invalid solid; `vertices` fewer than the count at the largest edge allowed (half
+/// the smallest dimension); more than [`MAX_VERTICES`].
+///
+/// ```
+/// use elastocap_mesh::{Solid, edge_for_vertices, estimate_vertices};
+/// let ball = Solid::Ball { radius: 1.0 };
+/// let a = edge_for_vertices(&ball, 650).unwrap();
+/// assert!((estimate_vertices(&ball, a) - 650.0).abs() < 1e-6 && (a - 0.234).abs() < 1e-3);
+/// ```
+pub fn edge_for_vertices(solid: &Solid, vertices: usize) -> Result<f64, Error> {
+    solid.validate()?;
+    if vertices > MAX_VERTICES {
+        return Err(Error::TooLarge {
+            name: "vertices",
+            estimated: vertices as f64,
+            limit: MAX_VERTICES,
+        });
+    }
+    let n = vertices as f64;
+    let hi = 0.5 * solid.min_dimension();
+    if n < estimate_vertices(solid, hi) {
+        return Err(Error::InvalidParameter {
+            name: "vertices",
+            value: n,
+            allowed: "at least the count at the largest edge (half the smallest dimension)",
+        });
+    }
+    // The estimate decreases with a (for a below 1.5V/(0.32A), past the largest edge allowed):
+    // bisect in log a down to rounding.
+    let (mut lo, mut hi) = (hi * 1e-6, hi);
+    for _ in 0..200 {
+        let mid = (lo * hi).sqrt();
+        if estimate_vertices(solid, mid) > n {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi / lo - 1.0 < 1e-14 {
+            break;
+        }
+    }
+    Ok(hi)
 }
 
 /// [`mesh_solid`] with explicit settings, also returning what was done.

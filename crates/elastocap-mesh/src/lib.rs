@@ -19,7 +19,7 @@
 //!
 //! The accuracy knob is the edge a. The mean edge length is a (±5 %, spread σ ≈ 0.13a), so the
 //! unit ball at a = 0.2 has about 1,000 vertices (gmsh at mesh size 0.2 gives 661 with mean edge
-//! 1.24a). The volume falls short of 4πR³/3 by the caps under the flat boundary triangles,
+//! 1.24a; [`edge_for_vertices`] gives the edge for a vertex count, a ≈ 0.234 for 650). The volume falls short of 4πR³/3 by the caps under the flat boundary triangles,
 //! relatively ≈ 3⟨s²⟩/(8R²) ≈ 3a²/(8R²) (1.5 % at a = 0.2). Tetrahedra are positively
 //! oriented: (b − a)·((c − a) × (d − a)) > 0. [`TetMesh::topology`] gives the edges, the outward
 //! boundary triangles, the surface/bulk edge classification and the triangle pairs of the bending
@@ -49,7 +49,8 @@ pub use solid::Solid;
 
 pub use delaunay::delaunay;
 pub use generate::{
-    MAX_VERTICES, MeshOptions, MeshReport, ball, estimate_vertices, mesh_solid, mesh_solid_with,
+    MAX_VERTICES, MeshOptions, MeshReport, ball, edge_for_vertices, estimate_vertices, mesh_solid,
+    mesh_solid_with,
 };
 pub use quality::{
     EdgeStats, Quality, SLIVER_DIHEDRAL_DEG, dihedral_angles, dihedral_extremes,

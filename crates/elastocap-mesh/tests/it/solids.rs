@@ -147,3 +147,52 @@ fn invalid_solids() {
         .is_err()
     );
 }
+
+#[test]
+fn vertex_count_target() {
+    use elastocap_mesh::{Error, edge_for_vertices};
+    // Measured (seed 1): ball 650 → 641 (−1.4 %), frustum 1000 → 999, cuboid 500 → 509; the estimate is
+    // fitted within −4 % … +7 % over all solids at a = 0.07–0.3, hence the 8 % band.
+    let band = 0.08;
+    for (s, n) in [
+        (Solid::Ball { radius: 1.0 }, 650),
+        (
+            Solid::TruncatedCone {
+                half_height: 1.0,
+                bottom_radius: 0.8,
+                top_radius: 0.3,
+            },
+            1000,
+        ),
+        (
+            Solid::Cuboid {
+                half_extents: [1.0, 0.6, 0.4],
+            },
+            500,
+        ),
+    ] {
+        let a = edge_for_vertices(&s, n).unwrap();
+        let m = mesh_solid(&s, a, 1).unwrap();
+        let got = m.vertices.len() as f64 / n as f64 - 1.0;
+        assert!(
+            got.abs() < band,
+            "{s:?}: {n} asked, {} built",
+            m.vertices.len()
+        );
+    }
+    let ball = Solid::Ball { radius: 1.0 };
+    assert!(matches!(
+        edge_for_vertices(&ball, 3),
+        Err(Error::InvalidParameter {
+            name: "vertices",
+            ..
+        })
+    ));
+    assert!(matches!(
+        edge_for_vertices(&ball, usize::MAX),
+        Err(Error::TooLarge {
+            name: "vertices",
+            ..
+        })
+    ));
+}
