@@ -14,12 +14,14 @@
 //!    sphere are co-spherical by construction);
 //! 4. sliver removal: vertices of cells with a dihedral angle below 15° or above 155° are moved
 //!    (and flat cells on non-spherical boundaries peeled), first re-triangulating after each
-//!    round, then with the connectivity fixed, until none is left (cones keep a few cells of
-//!    13.5°–15° at their fixed apex; no sliver below [`SLIVER_DIHEDRAL_DEG`] in any solid).
+//!    round, then with the connectivity fixed, until none is left: no sliver below
+//!    [`SLIVER_DIHEDRAL_DEG`] in any solid; cones keep a few cells at their fixed apex off the
+//!    targets (measured 13.8°–164.1°).
 //!
 //! The accuracy knob is the edge a. The mean edge length is a (±5 %, spread σ ≈ 0.13a), so the
 //! unit ball at a = 0.2 has about 1,000 vertices (gmsh at mesh size 0.2 gives 661 with mean edge
-//! 1.24a; [`edge_for_vertices`] gives the edge for a vertex count, a ≈ 0.234 for 650). The volume falls short of 4πR³/3 by the caps under the flat boundary triangles,
+//! 1.24a; [`edge_for_vertices`] gives the edge for a vertex count, a ≈ 0.234 for 650).
+//! The volume falls short of 4πR³/3 by the caps under the flat boundary triangles,
 //! relatively ≈ 3⟨s²⟩/(8R²) ≈ 3a²/(8R²) (1.5 % at a = 0.2). Tetrahedra are positively
 //! oriented: (b − a)·((c − a) × (d − a)) > 0. [`TetMesh::topology`] gives the edges, the outward
 //! boundary triangles, the surface/bulk edge classification and the triangle pairs of the bending
