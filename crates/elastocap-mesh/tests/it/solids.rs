@@ -151,8 +151,8 @@ fn invalid_solids() {
 #[test]
 fn vertex_count_target() {
     use elastocap_mesh::{Error, edge_for_vertices};
-    // Measured (seed 1): ball 650 → 641 (−1.4 %), frustum 1000 → 999, cuboid 500 → 509; the estimate is
-    // fitted within −4 % … +7 % over all solids at a = 0.07–0.3, hence the 8 % band.
+    // Measured (seed 1): ball 650 → 641 (−1.4 %), frustum 1000 → 999, cuboid 500 → 509; the
+    // estimate is fitted within −4 % … +7 % over all solids at a = 0.07–0.3, hence the 8 % band.
     let band = 0.08;
     for (s, n) in [
         (Solid::Ball { radius: 1.0 }, 650),
