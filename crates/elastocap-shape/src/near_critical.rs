@@ -225,6 +225,51 @@ mod tests {
         assert_eq!(d, [27.0, 27.0, 18.0]);
     }
 
+    /// Landau quartic F = rε² − wε³ + uε⁴ with γ̃ entering through `s_row`.
+    fn quartic(r: f64, w: f64, u: f64, s_row: [f64; 5]) -> Local {
+        let mut p = [0.0; ORDER];
+        let mut s = [0.0; ORDER];
+        p[2] = r;
+        p[3] = -w;
+        p[4] = u;
+        s[..5].copy_from_slice(&s_row);
+        Local { p, s }
+    }
+
+    // Closed forms of Eq. LandauFreeEnergy (h = 0), exact for a quartic; Newton to rounding.
+    const TOL: f64 = 1e-14;
+
+    #[test]
+    fn sphere_coexistence_is_r_equals_w2_over_4u() {
+        let (r0, w, u) = (0.3, 0.2, 1.5);
+        let loc = quartic(r0, w, u, [0.0, 0.0, 1.0, 0.0, 0.0]); // r = r0 + γ
+        let (g, v) = solve(&loc, Branch::SphereCoexistence, 0.0, [0.05, 0.0]).unwrap();
+        assert!((r0 + g - w * w / (4.0 * u)).abs() < TOL, "{g}");
+        assert!((v[0] - w / (2.0 * u)).abs() < TOL, "{v:?}");
+    }
+
+    #[test]
+    fn fold_is_r_equals_9w2_over_32u() {
+        let (r0, w, u) = (0.3, 0.2, 1.5);
+        let loc = quartic(r0, w, u, [0.0, 0.0, 1.0, 0.0, 0.0]);
+        let (g, v) = solve(&loc, Branch::Fold, 0.0, [0.05, 0.0]).unwrap();
+        assert!((r0 + g - 9.0 * w * w / (32.0 * u)).abs() < TOL, "{g}");
+        assert!((v[0] - 3.0 * w / (8.0 * u)).abs() < TOL, "{v:?}");
+    }
+
+    #[test]
+    fn two_minima_of_the_symmetric_quartic() {
+        // w = w0 − γ: equal minima at ±√(−r/(2u)) exactly when w = 0.
+        let (r0, w0, u) = (-0.02, 0.1, 1.5);
+        let loc = quartic(r0, w0, u, [0.0, 0.0, 0.0, 1.0, 0.0]);
+        let (g, v) = solve(&loc, Branch::TwoMinima, 0.05, [0.01, 0.005]).unwrap();
+        assert!((g - w0).abs() < TOL, "{g}");
+        assert!(
+            v[0].abs() < TOL && (v[1] + r0 / (2.0 * u)).abs() < TOL,
+            "{v:?}"
+        );
+    }
+
     #[test]
     fn two_minima_system_on_a_landau_quintic() {
         // F = rε² − wε³ + uε⁴ + vε⁵ with minima at ±d and equal energies when w = v d² (to

@@ -20,6 +20,11 @@
 //! secant predictor while the line is shallow, steps in $\tilde\gamma_R$ (solving for p by the
 //! secant method) where it is steep, adaptive step length. They end where the two minima merge
 //! (the critical point), where a third minimum becomes lower (a triple point), or at the edge.
+//! Next to the critical point ($\lambda_0 = 1$) the full-energy correctors lose the band (it
+//! narrows like $\Delta p^2$); lines ending there are continued on the regularised Landau-series
+//! systems (sphere coexistence $G = G' = 0$, folds $H = H' = 0$, the pancake–worm pair in the
+//! order parameter $q = d^2$) to within [`NEAR_CRITICAL_GAP`] of the window, and end at the
+//! critical point itself.
 
 use crate::material::StrainEnergy;
 use crate::minimize::{self, D5, MinimaOptions, Shape};
@@ -926,9 +931,11 @@ fn close_at_critical_point<M: StrainEnergy>(
     }
 }
 
-/// How close (fraction of the window in p) the series continuation comes to the critical point
-/// before the critical point itself closes the line.
-pub const NEAR_CRITICAL_GAP: f64 = 1e-7;
+/// How close in p (fraction of the window's p range) the series continuation comes to the
+/// critical point before the critical point itself closes the line. A line steep in γ̃ (the
+/// pancake–worm line of Fig. 3b: |dγ̃/dα̃| ≈ 25) is then ~1e-7 of the window away, well inside
+/// the 1e-6 asked for; the series stays exact there (ε ~ 1e-4 to 1e-8).
+pub const NEAR_CRITICAL_GAP: f64 = 1e-8;
 
 /// Points from `end` (excluded) towards the critical point `cp` (excluded) on the series
 /// systems; stops early (returning what it has) if the series solve fails.

@@ -261,9 +261,79 @@ fn grid_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     Ok(rows)
 }
 
+/// Near the critical point: how close the traced lines come (series continuation), and the
+/// critical end point of λ₀ ≠ 1.
+fn critical_rows(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
+    let budget = if opts.quick { 0.05 } else { 0.5 };
+    let (gs, as_) = critical_point(0.3)?;
+    let win = Window {
+        x: (0.0, 1.0),
+        gamma: (-2.5, -5.0),
+    };
+    let mut rows = Vec::new();
+    for max_step in [0.05, 0.01] {
+        let o = TraceOptions {
+            max_step,
+            seeds: (8, 40),
+            ..Default::default()
+        };
+        let t0 = Instant::now();
+        let lines = transition_lines(mr(0.3), &win, &o)?;
+        let secs = t0.elapsed().as_secs_f64();
+        // The solved point nearest to the critical point on each line (the critical point
+        // itself, lambdas = [1.0], excluded); the worst line counts.
+        let mut worst: f64 = 0.0;
+        for l in lines.iter().filter(|l| l.kind != LineKind::SphereStability) {
+            let d = l
+                .points
+                .iter()
+                .filter(|p| p.lambdas != [1.0])
+                .map(|p| (p.x - as_).abs().hypot((p.gamma_r - gs) / 2.5))
+                .fold(f64::INFINITY, f64::min);
+            worst = worst.max(d);
+        }
+        rows.push(row(
+            "transition lines to the critical point (Landau-series continuation)",
+            "max_step",
+            max_step,
+            worst,
+            "max over lines of the window distance from the critical point to the nearest solved point",
+            secs,
+            "all lines of Fig. 3b (κ̃_R = 0.3), seeds 8 × 40, per run; series order 24",
+        ));
+    }
+    for tol in [1e-8, 1e-13] {
+        let make = |a| Ellipsoid {
+            lambda0: 1.00001,
+            ..mr(0.3)(a)
+        };
+        let c = elastocap_shape::critical_end_point_along(make, 0.0, 1.0, tol)?;
+        let mut e = make(c.parameter);
+        e.gamma_r = c.gamma_r;
+        let d = e.derivatives(c.lambda);
+        let err = d[1].abs().max(d[2].abs()).max(d[3].abs());
+        let secs = time_per_call(budget, || {
+            std::hint::black_box(elastocap_shape::critical_end_point_along(
+                make, 0.0, 1.0, tol,
+            ))
+        });
+        rows.push(row(
+            "critical end point, λ₀ ≠ 1 (Newton in (λ, α̃), continued in λ₀)",
+            "tol",
+            tol,
+            err,
+            "max(|F̃'|, |F̃''|, |F̃'''|) at the end point",
+            secs,
+            "Mooney–Rivlin κ̃_R = 0.3, λ₀ = 1.00001, per call",
+        ));
+    }
+    Ok(rows)
+}
+
 pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     let mut rows = minimiser_rows(opts)?;
     rows.extend(tracer_rows(opts)?);
+    rows.extend(critical_rows(opts)?);
     rows.extend(grid_rows(opts)?);
     Ok(rows)
 }
