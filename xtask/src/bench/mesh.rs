@@ -1,9 +1,9 @@
 //! Error-vs-runtime benchmarks of the mesh area: the ball mesher at edge a = 0.3, 0.2, 0.1, 0.05
 //! (the accuracy knob is the mesh spacing a; the error is the relative volume deficit against
 //! 4πR³/3, which scales as 3a²/(8R²)), with quality figures in the note; the Delaunay
-//! tetrahedralisation alone on the same points; and with `--python` gmsh
-//! (scripts/bench/gmsh_ball.py) on the same ball and sizes, its meshes read back with
-//! `TetMesh::read_msh` so both get identical quality measures. gmsh's size and our a are not the
+//! tetrahedralisation alone on the same points; the frustum of Fig. 1f at a = 0.2, 0.1; and
+//! with `--python` gmsh (scripts/bench/gmsh_ball.py) on the same ball and sizes, its meshes read
+//! back with `TetMesh::read_msh` so both get identical quality measures. gmsh's size and our a are not the
 //! same length (at 0.2 gmsh's mean edge is 1.24 × its size, ours 1.02 a, so gmsh has 35 % fewer
 //! vertices); for a fair comparison gmsh also runs at the size matched to our vertex count at
 //! a = 0.2 and 0.1, s = a·(N_gmsh(a)/N_ours(a))^{1/3} (one rescaling; the note gives both counts).
@@ -108,6 +108,33 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
                 "{} points, {:.2} µs per point",
                 pts.len(),
                 1e6 * td / pts.len() as f64
+            ),
+        ));
+    }
+    // The feature-sharpening body of Fig. 1f: a frustum, whose rims and disks were where
+    // slivers survived; the error is its volume deficit (polygonal rims, faceted sides).
+    let frustum = Solid::TruncatedCone {
+        half_height: 1.0,
+        bottom_radius: 0.8,
+        top_radius: 0.3,
+    };
+    let frustum_sizes: &[f64] = if opts.quick { &[0.2] } else { &[0.2, 0.1] };
+    for &a in frustum_sizes {
+        let (m, rep) = mesh_solid_with(&frustum, a, 1, &MeshOptions::default())?;
+        let seconds = time_per_call(if opts.quick { 0.5 } else { 1.0 }, || {
+            mesh_solid_with(&frustum, a, 1, &MeshOptions::default())
+        });
+        rows.push(row(
+            "elastocap frustum mesher (h = 1, radii 0.8 and 0.3; Fig. 1f body)",
+            a,
+            1.0 - m.volume() / frustum.volume(),
+            "1 − V_mesh/V_frustum",
+            seconds,
+            format!(
+                "{}; slivers before removal {}, polish moves {}",
+                describe(&m, a)?,
+                rep.slivers_before,
+                rep.polish_moves
             ),
         ));
     }
