@@ -30,6 +30,7 @@ use crate::material::StrainEnergy;
 use crate::minimize::{self, D5, MinimaOptions, Shape};
 use crate::tps::Tps;
 use crate::{Ellipsoid, Error};
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 /// Relative Newton-step tolerance for re-minimising λ on a line: rounding noise in F' allows
@@ -161,24 +162,27 @@ pub fn phase_grid<M: StrainEnergy>(
     gammas: &[f64],
     opts: &MinimaOptions,
 ) -> Result<PhaseGrid, Error> {
-    let cols: Vec<Result<Vec<(Phase, u8)>, Error>> = xs
-        .par_iter()
-        .map(|&x| {
-            let e = make(x);
-            let reps = minima_along_gamma(&e, gammas, opts)?;
-            let grid = minimize::grid(&e, opts);
-            let (lo, hi) = (grid[0], grid[grid.len() - 1]);
-            Ok(reps
-                .iter()
-                .zip(gammas)
-                .map(|(r, &g)| {
-                    let mut eg = e;
-                    eg.gamma_r = g;
-                    (phase_of(r, &eg, lo, hi), r.minima.len().min(255) as u8)
-                })
-                .collect())
-        })
-        .collect();
+    let column = |&x: &f64| -> Result<Vec<(Phase, u8)>, Error> {
+        let e = make(x);
+        let reps = minima_along_gamma(&e, gammas, opts)?;
+        let grid = minimize::grid(&e, opts);
+        let (lo, hi) = (grid[0], grid[grid.len() - 1]);
+        Ok(reps
+            .iter()
+            .zip(gammas)
+            .map(|(r, &g)| {
+                let mut eg = e;
+                eg.gamma_r = g;
+                (phase_of(r, &eg, lo, hi), r.minima.len().min(255) as u8)
+            })
+            .collect())
+    };
+    // Columns are independent; with the `parallel` feature (default) rayon spreads them over
+    // the cores.
+    #[cfg(feature = "parallel")]
+    let cols: Vec<_> = xs.par_iter().map(column).collect();
+    #[cfg(not(feature = "parallel"))]
+    let cols: Vec<_> = xs.iter().map(column).collect();
     let mut phases = vec![Phase::Undetermined; xs.len() * gammas.len()];
     let mut count = vec![0u8; xs.len() * gammas.len()];
     for (ix, col) in cols.into_iter().enumerate() {
