@@ -6,3 +6,7 @@
 #![warn(missing_docs)]
 
 pub mod regression;
+
+/// The README's code blocks run as doctests here, so the README cannot drift from the API.
+#[doc = include_str!("../../README.md")]
+mod readme {}
