@@ -200,3 +200,54 @@ impl Viscous {
         Ok(r)
     }
 }
+
+impl Viscous {
+    /// Complex group velocity $d\tilde\omega/d\tilde q$ of the damped surface wave of [`Viscous::solve`],
+    /// by implicit differentiation of the polynomial pair the solver uses,
+    /// $F_1 = \tilde\mu(\tilde\omega)\,c(a) + p(\tilde q)(a+1)$, $F_2 = \tilde\omega^2 - \tilde\mu\tilde q^2(1-a^2)$
+    /// with $c(a) = a^3 + a^2 + 3a - 1$ (Eq. (Dispersion) with $\mu \to \mu - i\nu\omega$):
+    /// $$J\begin{pmatrix} d\tilde\omega/d\tilde q \\ da/d\tilde q\end{pmatrix}
+    ///   = -\begin{pmatrix} p'(\tilde q)\,(a+1) \\ -2\tilde\mu\tilde q(1-a^2)\end{pmatrix},\qquad
+    ///   J = \frac{\partial(F_1, F_2)}{\partial(\tilde\omega, a)},$$
+    /// with $p' = \operatorname{sgn}\gamma + 3\tilde\kappa\tilde q^2$ (units of $c_T$).
+    /// $\operatorname{Re}$ is the group velocity of the damped wave,
+    /// $\operatorname{Im} = d(\operatorname{Im}\tilde\omega)/d\tilde q$ the rate at which the
+    /// damping (or growth) rate changes with $\tilde q$. As $\tilde\nu \to 0$ it tends to
+    /// [`Params::group_velocity`]. [`Error::NoRoot`] where the Jacobian is singular (a double root).
+    ///
+    /// ```
+    /// use elastocap_dispersion::planar::{Tension, Viscous};
+    /// let v = Viscous { tension: Tension::Active, kappa_gamma: 0.1, nu: 0.2, tol: 1e-15 };
+    /// let vg = v.group_velocity(1.0).unwrap();
+    /// // mpmath (data/gen-viscous-group-velocity.py): mp.diff of the root of the same pair
+    /// assert!((vg - num_complex::Complex64::new(0.574_648_340_635_184_1, -0.221_947_685_125_540_7)).norm() < 1e-12);
+    /// ```
+    pub fn group_velocity(&self, q_gamma: f64) -> Result<Complex64, Error> {
+        let r = self.solve(q_gamma)?;
+        self.domega_dq_at(q_gamma, &r)
+    }
+
+    fn domega_dq_at(&self, q: f64, r: &ComplexRoot) -> Result<Complex64, Error> {
+        let i = Complex64::i();
+        let (w, a, nu) = (r.omega, r.a, self.nu);
+        let mu = 1.0 - i * nu * w;
+        let c = a * a * a + a * a + 3.0 * a - 1.0;
+        let q2 = q * q;
+        let p = self.p(q);
+        let j11 = -i * nu * c;
+        let j12 = mu * (3.0 * a * a + 2.0 * a + 3.0) + p;
+        let j21 = 2.0 * w + i * nu * q2 * (1.0 - a * a);
+        let j22 = 2.0 * mu * q2 * a;
+        let det = j11 * j22 - j12 * j21;
+        let p_q = self.tension.sign() + 3.0 * self.kappa_gamma * q2;
+        let b1 = -(p_q * (a + 1.0));
+        let b2 = 2.0 * mu * q * (1.0 - a * a);
+        let dw = (b1 * j22 - j12 * b2) / det;
+        if det.norm() == 0.0 || !dw.is_finite() {
+            return Err(Error::NoRoot {
+                what: format!("group velocity at a double viscous root (q = {q})"),
+            });
+        }
+        Ok(dw)
+    }
+}

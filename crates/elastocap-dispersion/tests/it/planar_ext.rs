@@ -252,3 +252,73 @@ fn compressible_and_bulk_group_velocity_match_five_point_derivative() {
         );
     }
 }
+
+fn viscous_reference() -> serde_json::Value {
+    let s = include_str!("../../data/viscous-reference.json");
+    serde_json::from_str(s).unwrap()
+}
+
+fn jnum(v: &serde_json::Value, key: &str) -> f64 {
+    v[key].as_str().unwrap().parse().unwrap()
+}
+
+#[test]
+fn viscous_group_velocity_matches_mpmath_and_central_difference() {
+    // mpmath: 36-digit roots of the printed relation, mp.diff; the Rust root is at tol 1e-15, and the
+    // derivative is amplified by at most ~|J⁻¹| ~ 10 on these cases.
+    const REF_TOL: f64 = 1e-12;
+    // six-point-stencil central difference, h = 1e-3: truncation ~h⁶ |ω⁽⁷⁾| ≲ 1e-15, rounding ~1e-15/h
+    const FD_TOL: f64 = 1e-10;
+    let refs = viscous_reference();
+    let cases = refs.as_object().unwrap();
+    assert_eq!(cases.len(), 4);
+    for (name, c) in cases {
+        let tension = if c["tension"] == "active" {
+            Tension::Active
+        } else {
+            Tension::Passive
+        };
+        let v = Viscous {
+            tension,
+            kappa_gamma: c["kappa"].as_f64().unwrap(),
+            nu: c["nu"].as_f64().unwrap(),
+            tol: 1e-15,
+        };
+        let q = c["q"].as_f64().unwrap();
+        let vg = v.group_velocity(q).unwrap();
+        let want = num_complex::Complex64::new(jnum(c, "vg_re"), jnum(c, "vg_im"));
+        assert!(
+            (vg - want).norm() < REF_TOL * (1.0 + want.norm()),
+            "{name}: {vg} vs {want}"
+        );
+        let w = |x: f64| v.solve(x).unwrap().omega;
+        let h = 1e-3;
+        let fd = (w(q + 3.0 * h) - w(q - 3.0 * h) - 9.0 * (w(q + 2.0 * h) - w(q - 2.0 * h))
+            + 45.0 * (w(q + h) - w(q - h)))
+            / (60.0 * h);
+        assert!(
+            (vg - fd).norm() < FD_TOL * (1.0 + fd.norm()),
+            "{name}: {vg} vs {fd}"
+        );
+    }
+}
+
+#[test]
+fn viscous_group_velocity_inviscid_limit() {
+    for &(k, q) in &[(0.1, 1.0), (0.045, 2.2), (0.01, 2.5), (0.01, 1.2)] {
+        let el = Params::active(k).group_velocity(q).unwrap();
+        let dev = |nu: f64| {
+            let v = Viscous {
+                tension: Tension::Active,
+                kappa_gamma: k,
+                nu,
+                tol: 1e-15,
+            };
+            (v.group_velocity(q).unwrap() - el).norm()
+        };
+        // the viscous correction is first order in ν̃ (∝ ν̃ dω̃/dν̃), so the deviation shrinks 10×
+        assert!(dev(1e-9) < 1e-7 * (1.0 + el.norm()), "κ={k} q={q}");
+        let r = dev(1e-3) / dev(1e-4);
+        assert!((r - 10.0).abs() < 0.1, "κ={k} q={q}: {r}");
+    }
+}
