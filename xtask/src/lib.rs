@@ -92,9 +92,17 @@ pub fn run_cli() -> anyhow::Result<()> {
             no_progress,
         } => reproduce(&scenes, quick, &out, !no_progress),
         Cmd::List => {
-            println!("{:<22} {:<16} about", "scene", "figure");
-            for s in scenes::all() {
-                println!("{:<22} {:<16} {}", s.name, s.figure, s.about);
+            let all = scenes::all();
+            let wn = all.iter().map(|s| s.name.len()).max().unwrap_or(5).max(5);
+            let wf = all
+                .iter()
+                .map(|s| s.figure.chars().count())
+                .max()
+                .unwrap_or(6)
+                .max(6);
+            println!("{:<wn$} {:<wf$} about", "scene", "figure");
+            for s in all {
+                println!("{:<wn$} {:<wf$} {}", s.name, s.figure, s.about);
             }
             Ok(())
         }
