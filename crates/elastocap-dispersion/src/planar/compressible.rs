@@ -72,7 +72,24 @@ impl Compressible {
         check_tol(self.tol)
     }
 
-    /// Leaky cutoff: $R(1) = 1 - p\sqrt{1 - 1/m} = 0$, i.e. $p(\tilde q_c) = 1/\sqrt{1 - 1/m}$.
+    /// Leaky cutoff $\tilde q_c$ of the compressible half-space: $R(1) = 1 - p\sqrt{1 - 1/m} = 0$, i.e.
+    /// $p(\tilde q_c) = 1/\sqrt{1 - 1/m}$ with $p = \operatorname{sgn}\gamma\,\tilde q + \tilde\kappa\tilde q^3$.
+    ///
+    /// Why there: since $m > 1$ the shear decay $a = \sqrt{1-W}$ reaches zero (at $W = 1$, phase speed =
+    /// shear speed) before the longitudinal one $s_L = \sqrt{1 - W/m}$ does, so the wave stops decaying
+    /// into the bulk when its root reaches $W = 1$. Near there $R(W) \approx R(1) - 4 a\,s_L(1)$, so the root
+    /// approaches the shear line quadratically, $1 - W \approx \big(p'(\tilde q_c)(\tilde q_c - \tilde q)/4\big)^2$;
+    /// for $p > p(\tilde q_c)$, $R < 0$ on all of $W < 1$ and [`Compressible::omega2`] returns
+    /// [`Error::NoDecayingRoot`] carrying this $\tilde q_c$. As $m \to \infty$,
+    /// $p(\tilde q_c) = 1 + 1/(2m) + O(m^{-2})$ tends to the incompressible cutoff $p = 1$ of
+    /// [`super::Params::cutoff`]. `None` when there is no cutoff (active, κ̃ = 0).
+    ///
+    /// ```
+    /// use elastocap_dispersion::planar::{Compressible, Tension};
+    /// // passive, κ̃ = 0: q̃_c = 1/√(1 − 1/m) = √(4/3) for M = 4μ
+    /// let c = Compressible { tension: Tension::Passive, kappa_gamma: 0.0, m: 4.0, tol: 1e-14 };
+    /// assert!((c.cutoff().unwrap().unwrap() - (4.0f64 / 3.0).sqrt()).abs() < 1e-15);
+    /// ```
     pub fn cutoff(&self) -> Result<Option<f64>, Error> {
         self.validate()?;
         let c = 1.0 / (1.0 - 1.0 / self.m).sqrt();

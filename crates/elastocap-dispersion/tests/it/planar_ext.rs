@@ -322,3 +322,117 @@ fn viscous_group_velocity_inviscid_limit() {
         assert!((r - 10.0).abs() < 0.1, "κ={k} q={q}: {r}");
     }
 }
+
+/// The compressible determinant of Eq. (Compressible) divided by its trivial factor W, evaluated from
+/// the printed form D/(μq⁴) = (2−W)² − 4 a s_L − p W s_L (not from the library's reduced form).
+fn compressible_d_over_w(w: f64, p: f64, m: f64) -> f64 {
+    let a = (1.0 - w).sqrt();
+    let sl = (1.0 - w / m).sqrt();
+    ((2.0 - w).powi(2) - 4.0 * a * sl - p * w * sl) / w
+}
+
+#[test]
+fn compressible_cutoff_below_above_and_shear_line_approach() {
+    for &(tension, k, m) in &[
+        (Tension::Active, 0.1, 3.0),
+        (Tension::Active, 1.0, 1.5),
+        (Tension::Passive, 0.0, 4.0),
+        (Tension::Passive, 0.2, 20.0),
+    ] {
+        let c = Compressible {
+            tension,
+            kappa_gamma: k,
+            m,
+            tol: 1e-16,
+        };
+        let qc = c.cutoff().unwrap().unwrap();
+        let s = tension.sign();
+        let p = |q: f64| s * q + k * q.powi(3);
+        // the defining condition p(q_c) = 1/√(1 − 1/m)
+        assert!((p(qc) - 1.0 / (1.0 - 1.0 / m).sqrt()).abs() < 1e-14);
+        // just below: the root exists and hugs the shear line, 1 − W ≈ (p'(q_c) δq / 4)²
+        // (first correction relative O(δq), so 1e-4 at δq/q_c = 1e-4)
+        let dp = s + 3.0 * k * qc * qc;
+        for eps in [1e-3, 1e-4] {
+            let q = qc * (1.0 - eps);
+            let w = c.omega2(q).unwrap() / (q * q);
+            assert!(w < 1.0);
+            let want = (dp * qc * eps / 4.0).powi(2);
+            assert!(
+                ((1.0 - w) / want - 1.0).abs() < 20.0 * eps,
+                "{tension:?} κ={k} m={m} ε={eps}: {} vs {want}",
+                1.0 - w
+            );
+        }
+        // just above: typed error carrying the cutoff, and no root of the printed determinant
+        // anywhere on W < 1 (W = 0 is the trivial factor, excluded)
+        for q in [qc * (1.0 + 1e-9), qc * 1.01, qc * 2.0] {
+            match c.omega2(q) {
+                Err(Error::NoDecayingRoot { q: eq, cutoff }) => {
+                    assert_eq!(eq, q);
+                    assert_eq!(cutoff, qc);
+                }
+                other => panic!("{tension:?} κ={k} m={m} q={q}: {other:?}"),
+            }
+            let pq = p(q);
+            for i in 0..2000 {
+                let w = 1.0 - 1e-9 - (i as f64 / 1999.0).powi(3) * 200.0;
+                if w.abs() > 1e-6 {
+                    assert!(
+                        compressible_d_over_w(w, pq, m) < 0.0,
+                        "root at W={w}, q={q}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn compressible_cutoff_tends_to_incompressible_at_rate_one_over_2m() {
+    for &(tension, k) in &[
+        (Tension::Active, 0.1),
+        (Tension::Passive, 0.0),
+        (Tension::Passive, 0.5),
+    ] {
+        let inc = Params {
+            tension,
+            kappa_gamma: k,
+            tol: 1e-15,
+        }
+        .cutoff()
+        .unwrap()
+        .unwrap();
+        let dp = tension.sign() + 3.0 * k * inc * inc;
+        for m in [1e3, 1e5, 1e7] {
+            let qc = Compressible {
+                tension,
+                kappa_gamma: k,
+                m,
+                tol: 1e-15,
+            }
+            .cutoff()
+            .unwrap()
+            .unwrap();
+            // p(q_c) − 1 = 1/(2m) + O(1/m²): q_c − q_c∞ = 1/(2m p'(q_c∞)) up to relative O(1/m)
+            // (10/m: the O(1/m) correction; 1e-14·m: rounding of the two cutoffs, ~1e-16·q_c, over want ∝ 1/m)
+            let want = 1.0 / (2.0 * m * dp);
+            assert!(
+                ((qc - inc) / want - 1.0).abs() < 10.0 / m + 1e-14 * m,
+                "{tension:?} κ={k} m={m}: {} vs {want}",
+                qc - inc
+            );
+        }
+    }
+    assert_eq!(
+        Compressible {
+            tension: Tension::Active,
+            kappa_gamma: 0.0,
+            m: 3.0,
+            tol: 1e-14
+        }
+        .cutoff()
+        .unwrap(),
+        None
+    );
+}
