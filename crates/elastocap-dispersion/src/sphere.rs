@@ -67,7 +67,7 @@ pub use compressible::{
 use elastocap_special::roots::{BrentOptions, try_brent_with_ends};
 pub use eval::Form;
 use eval::{Consts, critical_tension_unchecked, d_hat, h_s1, k0, tension_of};
-use roots::edges;
+use roots::{EDGE_TOL_FINE, edges};
 
 /// Default relative tolerance of the root finders (on $\tilde\omega_R^2$).
 pub const DEFAULT_TOL: f64 = 1e-12;
@@ -188,7 +188,8 @@ pub struct Mode {
     /// Relative residual of the solved equation at the root.
     pub residual: f64,
     /// The branch $(P_{s-1}, P_s)$ in $\tilde\omega_R^2$ the root lies in ($P_0 = -\infty$;
-    /// $P_1$ is reported as `inf` when it was not needed).
+    /// $P_1$ is reported as `inf` when it was not needed; for $s = 1$ it is located only to the
+    /// solve tolerance, relative, since it serves as a bracket end there).
     pub branch: (f64, f64),
 }
 
@@ -351,8 +352,22 @@ fn solve_s1(k: &Consts, gamma_eff: f64, opts: &SolveOptions) -> Result<Mode, Err
         if b <= nu * nu {
             (0.0, b, f64::INFINITY)
         } else {
-            let p1 = edges(k, 1, form, opts.max_iter)?[0];
-            (0.0, b.min(p1), p1)
+            // The edge only bounds the root from above, and h̃ is smooth through P_1 (the pole
+            // of R_l is at j_{l,1}² > P_1): refining P_1 to the requested tolerance and widening it
+            // by twice that (x = ω²) plus rounding keeps an upper end ≥ P_1 ≥ root. The widening
+            // stays below the pole: it is ≤ 0.4/(ν+2)² relative, while (j_{l,1}² − P_1)/P_1 ≈ 4/P_1
+            // with P_1 < j_{l,1}² < 10(ν+2)². The sign of h̃ there is checked (h̃(0) < 0 < h̃ on
+            // (P_1, next branch's root)), and a full-precision edge is the fallback should the next
+            // branch's root lie inside the widening.
+            let edge_tol = opts.tol.clamp(EDGE_TOL_FINE, 0.1 / (nu + 2.0).powi(2));
+            let p1 = edges(k, 1, form, opts.max_iter, edge_tol)?[0];
+            let up = p1 * (1.0 + 4.0 * (edge_tol + 4.0 * f64::EPSILON));
+            if up >= b || h(up)? > 0.0 {
+                (0.0, b.min(up), p1)
+            } else {
+                let p1 = edges(k, 1, form, opts.max_iter, EDGE_TOL_FINE)?[0];
+                (0.0, b.min(p1), p1)
+            }
         }
     };
     let (fa, fb) = (h(a)?, h(b)?);
@@ -377,7 +392,7 @@ fn solve_s1(k: &Consts, gamma_eff: f64, opts: &SolveOptions) -> Result<Mode, Err
 
 fn solve_higher(k: &Consts, s: u32, gamma_eff: f64, opts: &SolveOptions) -> Result<Mode, Error> {
     let form = opts.form;
-    let p = edges(k, s as usize, form, opts.max_iter)?;
+    let p = edges(k, s as usize, form, opts.max_iter, EDGE_TOL_FINE)?;
     let (a, b) = (p[s as usize - 2], p[s as usize - 1]);
     let f = |x: f64| d_hat(k, x, gamma_eff, form);
     let tol = BrentOptions {
@@ -414,7 +429,13 @@ fn solve_higher(k: &Consts, s: u32, gamma_eff: f64, opts: &SolveOptions) -> Resu
 /// ```
 pub fn branch_edges(l: u32, n: usize) -> Result<Vec<f64>, Error> {
     check_l(l)?;
-    edges(&Consts::new(l), n, Form::BesselRatio, MAX_ITER)
+    edges(
+        &Consts::new(l),
+        n,
+        Form::BesselRatio,
+        MAX_ITER,
+        EDGE_TOL_FINE,
+    )
 }
 
 /// $\Phi_l(x)$: the effective tension $\Gamma$ at which $x = \tilde\omega_R^2$ solves

@@ -10,12 +10,24 @@ use crate::Error;
 /// $J_\nu$ for $\nu > 1/2$ (Watson §15.8), so at most one zero of $j_l$ lies between two samples.
 const STEP_W: f64 = 2.5;
 
+/// Relative tolerance (in ω) of the edges where they are bracket ends of a function with a pole
+/// there (branches s ≥ 2, [`super::branch_edges`]): full precision, so the end stays on the right
+/// side of the pole.
+pub(super) const EDGE_TOL_FINE: f64 = 1e-15;
+
 /// The first `n` edges $P_1 < \dots < P_n$ (in $x = \omega^2$) of the radial branches: the zeros of
 /// $(2l+3) f_l - 2 f_{l+1}$, one between consecutive zeros of $j_l$ (with $j_{l,0} = 0$).
 ///
 /// Branch $s$ is $x \in (P_{s-1}, P_s)$ with $P_0 = -\infty$; on it $\Phi_l$ rises from
-/// $-\infty$ to $+\infty$.
-pub(super) fn edges(k: &Consts, n: usize, form: Form, max_iter: usize) -> Result<Vec<f64>, Error> {
+/// $-\infty$ to $+\infty$. `rel_tol` is the relative accuracy in $\omega$ of the refined edges
+/// (the zeros of $j_l$ stepped over are always refined fully: they locate the poles).
+pub(super) fn edges(
+    k: &Consts,
+    n: usize,
+    form: Form,
+    max_iter: usize,
+    rel_tol: f64,
+) -> Result<Vec<f64>, Error> {
     let l = k.l;
     let t = k.t;
     let mut out = Vec::with_capacity(n);
@@ -33,8 +45,12 @@ pub(super) fn edges(k: &Consts, n: usize, form: Form, max_iter: usize) -> Result
         let r = rw(w)?;
         Ok((r - t) / (1.0 + r.abs()))
     };
+    let coarse = BrentOptions {
+        rel_tol: rel_tol.max(EDGE_TOL_FINE),
+        ..fine
+    };
     let refine_p = |a: f64, b: f64| -> Result<f64, Error> {
-        let r = try_brent_with_ends(q, (a, q(a)?), (b, q(b)?), fine)?;
+        let r = try_brent_with_ends(q, (a, q(a)?), (b, q(b)?), coarse)?;
         Ok(r.x * r.x)
     };
     // (0, ν] lies below the first zero of j_l (j_{ν,1} > ν), where R increases from 1.

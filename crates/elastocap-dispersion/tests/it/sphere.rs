@@ -717,3 +717,39 @@ mod robustness {
         }
     }
 }
+
+#[test]
+fn loose_tolerance_edge_still_brackets_roots_hugging_p1() {
+    // At large Γ the s = 1 root approaches the branch edge P_1 from below; with the edge located
+    // only to the requested tolerance the bracket must still hold it and the root keep that
+    // tolerance (Brent's bound: |x − x*| ≤ tol·|x| + 4ε|x|, plus the 1e-12 reference solve).
+    for l in [2u32, 30, 1000] {
+        let p1 = branch_edges(l, 1).unwrap()[0];
+        let gc = critical_tension(l).unwrap();
+        for g in [gc + 10.0, 1e3, 1e8] {
+            let exact = mode_for_tension(l, 1, g, &SolveOptions::default()).unwrap();
+            assert!(exact.omega2 > 0.0 && exact.omega2 < p1);
+            for tol in [1e-2, 1e-4, 1e-8] {
+                let opts = SolveOptions {
+                    tol,
+                    ..SolveOptions::default()
+                };
+                let m = mode_for_tension(l, 1, g, &opts).unwrap();
+                assert!(
+                    (m.omega2 - exact.omega2).abs() <= (tol + 1e-12) * exact.omega2,
+                    "l={l} Γ={g} tol={tol}: {} vs {}",
+                    m.omega2,
+                    exact.omega2
+                );
+                if m.branch.1.is_finite() {
+                    // ω to tol, x = ω²: twice that, relative
+                    assert!(
+                        (m.branch.1 - p1).abs() <= 2.0 * (tol + 1e-15) * p1 * 1.01,
+                        "l={l} Γ={g} tol={tol}: P1 {} vs {p1}",
+                        m.branch.1
+                    );
+                }
+            }
+        }
+    }
+}
