@@ -624,6 +624,13 @@ fn near_existing(lines: &[TransitionLine], kind: LineKind, x: f64, g: f64, win: 
 /// All transition lines of the family `make(p)` in the window: first-order lines, spinodals
 /// and (for $\lambda_0 = 1$) the sphere's stability limit, each as a traced curve.
 ///
+/// Lines are seeded where a coarse grid (`opts.seeds`) changes phase, at the spinodal roots of
+/// each grid column, and (for $\lambda_0 = 1$ with the critical point inside the window) from the
+/// near-critical series next to the critical point, so that the five lines meeting there are
+/// found even when they hug the window edge; such a line is traced on the series alone where
+/// the full energy's corrector cannot resolve its small order parameter ($|\epsilon| \lesssim
+/// 10^{-2}$) all the way to the edge.
+///
 /// ```no_run
 /// use elastocap_shape::{transition_lines, Ellipsoid, MooneyRivlin, TraceOptions, Window};
 /// let make = |a| Ellipsoid { material: MooneyRivlin { alpha: a }, kappa_r: 0.3, gamma_r: 0.0, lambda0: 1.0 };
@@ -671,6 +678,7 @@ pub fn transition_lines<M: StrainEnergy>(
     }
 
     let xtol = opts.tol * (win.x.1 - win.x.0).abs();
+    let (xspan, gspan) = ((win.x.1 - win.x.0).abs(), (win.gamma.1 - win.gamma.0).abs());
     // A third, lower minimum makes a coexistence metastable: not a phase boundary.
     let globally = |eg: &Ellipsoid<M>, a: f64, b: f64| -> bool {
         let ea = eg.energy(a);
@@ -818,6 +826,72 @@ pub fn transition_lines<M: StrainEnergy>(
                 opts,
             );
             lines.push(TransitionLine { kind, points });
+        }
+    }
+    // Lines that emanate from the critical point but hug the window edge can slip between the
+    // seed grid's nodes: seed each one from the series solution next to the critical point.
+    let seeds = critical_seeds(&make, win, opts);
+    let mut seeded: Vec<LineKind> = Vec::new();
+    let found = |lines: &[TransitionLine], c: &CriticalSeed| {
+        near_existing(lines, c.kind, c.point.x, c.point.gamma_r, win)
+            || lines
+                .iter()
+                .any(|l| l.kind == c.kind && ends_near(l, &c.cp, win, 0.05))
+    };
+    for c in &seeds {
+        if seeded.contains(&c.kind) || found(&lines, c) {
+            continue;
+        }
+        let (x, g, l) = (c.point.x, c.point.gamma_r, &c.point.lambdas);
+        let spinodal = matches!(c.kind, LineKind::Spinodal { .. });
+        let full = if spinodal {
+            solve_sp(x, g, l)
+        } else {
+            solve_fo(x, g, l)
+        };
+        let Some((g, l)) = full.filter(|(_, f)| same_branch(l, f)) else {
+            continue;
+        };
+        let (tx, tg) = ((x - c.cp.x) / xspan, (g - c.cp.gamma_r) / gspan);
+        let n = tx.hypot(tg);
+        let points = if spinodal {
+            continue_curve(
+                (x, g, l),
+                (tx / n, tg / n),
+                &solve_sp,
+                &solve_sp_g,
+                win,
+                opts,
+            )
+        } else {
+            continue_curve(
+                (x, g, l),
+                (tx / n, tg / n),
+                &solve_fo,
+                &solve_fo_g,
+                win,
+                opts,
+            )
+        };
+        seeded.push(c.kind);
+        lines.push(TransitionLine {
+            kind: c.kind,
+            points,
+        });
+    }
+    // Where the full energy rejects every seed (|ε| ≲ 1e-2 all the way to the window edge: the
+    // pancake side of κ̃_R = 0.6 is 0.034 wide in α̃), the series, exact there, traces the line.
+    for c in seeds.iter().rev() {
+        if seeded.contains(&c.kind) || found(&lines, c) {
+            continue;
+        }
+        let points = series_march(&make, c, win, opts);
+        if points.len() >= 2 {
+            seeded.push(c.kind);
+            lines.push(TransitionLine {
+                kind: c.kind,
+                points,
+            });
         }
     }
     // A seed whose trace stalled at once is covered by a later trace through it.
@@ -1008,4 +1082,198 @@ fn extend_to_critical<M: StrainEnergy>(
         });
     }
     out
+}
+
+/// Whether one end of `l` lies within `tol` (window units) of `p`.
+fn ends_near(l: &TransitionLine, p: &LinePoint, win: &Window, tol: f64) -> bool {
+    let (xs, gs) = ((win.x.1 - win.x.0).abs(), (win.gamma.1 - win.gamma.0).abs());
+    let d = |q: &LinePoint| ((q.x - p.x) / xs).hypot((q.gamma_r - p.gamma_r) / gs);
+    match (l.points.first(), l.points.last()) {
+        (Some(a), Some(b)) => d(a).min(d(b)) < tol,
+        _ => false,
+    }
+}
+
+/// Offsets in p from the critical point (fractions of the window's p range) at which lines
+/// are seeded from the series: far enough that the full-energy corrector converges
+/// (|ε| ≳ 1e-2 for Fig. 3b at 0.04), near enough that the line has not left the window.
+const CRITICAL_SEED_OFFSETS: [f64; 4] = [0.04, 0.02, 0.01, 0.005];
+
+/// A line's point next to the critical point, solved on the series systems.
+struct CriticalSeed {
+    kind: LineKind,
+    branch: crate::near_critical::Branch,
+    /// Direction in p away from the critical point (±1).
+    side: f64,
+    point: LinePoint,
+    /// The series unknowns at `point` (ε, or (s, q)).
+    v: [f64; 2],
+    /// The critical point.
+    cp: LinePoint,
+}
+
+/// Stretches and kind of a series solution `v` of `branch`; `None` for the sphere itself or
+/// q ≤ 0.
+fn series_kind(
+    branch: crate::near_critical::Branch,
+    v: [f64; 2],
+    sph_tol: f64,
+) -> Option<(LineKind, Vec<f64>)> {
+    use crate::near_critical::Branch;
+    let out = match branch {
+        Branch::SphereCoexistence => {
+            let l = 1.0 + v[0];
+            let s = shape_of(1.0, l, sph_tol);
+            if l < 1.0 {
+                (
+                    LineKind::FirstOrder {
+                        low: s,
+                        high: Shape::Sphere,
+                    },
+                    vec![l, 1.0],
+                )
+            } else {
+                (
+                    LineKind::FirstOrder {
+                        low: Shape::Sphere,
+                        high: s,
+                    },
+                    vec![1.0, l],
+                )
+            }
+        }
+        Branch::Fold => {
+            let l = 1.0 + v[0];
+            (
+                LineKind::Spinodal {
+                    lost: shape_of(1.0, l, sph_tol),
+                },
+                vec![l],
+            )
+        }
+        Branch::TwoMinima => {
+            if v[1] <= 0.0 {
+                return None;
+            }
+            let d = v[1].sqrt();
+            let (a, b) = (1.0 + v[0] - d, 1.0 + v[0] + d);
+            (
+                LineKind::FirstOrder {
+                    low: shape_of(1.0, a, sph_tol),
+                    high: shape_of(1.0, b, sph_tol),
+                },
+                vec![a, b],
+            )
+        }
+    };
+    let sphere = |k: LineKind| match k {
+        LineKind::FirstOrder { low, high } => low == high,
+        LineKind::Spinodal { lost } => lost == Shape::Sphere,
+        LineKind::SphereStability => true,
+    };
+    (!sphere(out.0)).then_some(out)
+}
+
+/// Seeds for every line that emanates from the critical point (λ₀ = 1, critical point inside
+/// the window): the three first-order lines and the two spinodals, each solved on the
+/// regularised series systems of [`crate::near_critical`] at p = p* ± δ by Newton started at
+/// the critical point itself (the systems are regular there), for every δ of
+/// [`CRITICAL_SEED_OFFSETS`] in turn (the caller keeps the first the full energy confirms).
+fn critical_seeds<M: StrainEnergy>(
+    make: &impl Fn(f64) -> Ellipsoid<M>,
+    win: &Window,
+    opts: &TraceOptions,
+) -> Vec<CriticalSeed> {
+    use crate::near_critical::{Branch, Local, solve};
+    if make(win.x.0).lambda0 != 1.0 {
+        return Vec::new();
+    }
+    let Ok(c) = crate::critical_point_along(make, win.x.0, win.x.1, 1e-15) else {
+        return Vec::new();
+    };
+    if !win.contains(c.parameter, c.gamma_r) {
+        return Vec::new();
+    }
+    let cp = LinePoint {
+        x: c.parameter,
+        gamma_r: c.gamma_r,
+        lambdas: vec![1.0],
+    };
+    let xspan = (win.x.1 - win.x.0).abs();
+    let mut out = Vec::new();
+    for branch in [Branch::SphereCoexistence, Branch::Fold, Branch::TwoMinima] {
+        for side in [1.0, -1.0] {
+            for &off in &CRITICAL_SEED_OFFSETS {
+                let x = cp.x + side * off * xspan;
+                let Some((g, v)) = solve(&Local::new(&make(x)), branch, cp.gamma_r, [0.0, 0.0])
+                else {
+                    continue;
+                };
+                let Some((kind, lambdas)) = series_kind(branch, v, opts.minima.sphere_tol) else {
+                    continue;
+                };
+                if win.contains(x, g) {
+                    out.push(CriticalSeed {
+                        kind,
+                        branch,
+                        side,
+                        point: LinePoint {
+                            x,
+                            gamma_r: g,
+                            lambdas,
+                        },
+                        v,
+                        cp: cp.clone(),
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The line of seed `c` from its point away from the critical point, on the series alone, in
+/// steps of the tracer's largest step, until it leaves the window, the series solve fails or
+/// the order parameter passes [`crate::near_critical::MAX_EPS`] (beyond which the series is no
+/// longer exact).
+fn series_march<M: StrainEnergy>(
+    make: &impl Fn(f64) -> Ellipsoid<M>,
+    c: &CriticalSeed,
+    win: &Window,
+    opts: &TraceOptions,
+) -> Vec<LinePoint> {
+    use crate::near_critical::{Branch, Local, MAX_EPS, solve};
+    let (xl, xh) = (win.x.0.min(win.x.1), win.x.0.max(win.x.1));
+    let h = opts.max_step * (xh - xl);
+    let size = |v: [f64; 2]| match c.branch {
+        Branch::TwoMinima => v[0].abs() + v[1].max(0.0).sqrt(),
+        _ => v[0].abs(),
+    };
+    let mut pts = vec![c.point.clone()];
+    let (mut x, mut g, mut v) = (c.point.x, c.point.gamma_r, c.v);
+    while pts.len() < opts.max_points && x > xl && x < xh {
+        let xn = (x + c.side * h).clamp(xl, xh);
+        let Some((gn, vn)) = solve(&Local::new(&make(xn)), c.branch, g, v) else {
+            break;
+        };
+        let Some((kind, lambdas)) = series_kind(c.branch, vn, opts.minima.sphere_tol) else {
+            break;
+        };
+        if kind != c.kind
+            || size(vn) > MAX_EPS
+            || !same_branch(&pts[pts.len() - 1].lambdas, &lambdas)
+        {
+            break;
+        }
+        (x, g, v) = (xn, gn, vn);
+        pts.push(LinePoint {
+            x,
+            gamma_r: g,
+            lambdas,
+        });
+        if !win.contains(x, g) {
+            break;
+        }
+    }
+    pts
 }

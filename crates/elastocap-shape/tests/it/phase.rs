@@ -384,3 +384,51 @@ fn critical_end_point_obeys_the_landau_scaling() {
         Err(elastocap_shape::Error::InvalidParameter { name: "alpha", .. })
     ));
 }
+
+/// Every line that meets at the critical point for λ₀ = 1 (sphere–pancake, sphere–worm and
+/// pancake–worm coexistence, pancake and worm spinodals) is found on the coarse seed grid of
+/// the quick scenes, even where it hugs the window edge (κ̃_R = 0.6: the pancake–worm line
+/// leaves the critical point close to α̃ = 0), and each ends exactly at the critical point.
+/// (For κ̃_R > 5/8 the critical point has α̃* < 0, outside the physical window: κ̃_R = 0.9
+/// gives α̃* = −0.377.)
+#[test]
+fn all_five_lines_meet_at_the_critical_point_on_a_coarse_seed_grid() {
+    let win = Window {
+        x: (0.0, 1.0),
+        gamma: (-1.0, -6.0),
+    };
+    let opts = TraceOptions {
+        max_step: 0.03,
+        seeds: (6, 30),
+        ..Default::default()
+    };
+    let fo = |low, high| LineKind::FirstOrder { low, high };
+    let want = [
+        fo(Shape::Pancake, Shape::Sphere),
+        fo(Shape::Sphere, Shape::Worm),
+        fo(Shape::Pancake, Shape::Worm),
+        LineKind::Spinodal {
+            lost: Shape::Pancake,
+        },
+        LineKind::Spinodal { lost: Shape::Worm },
+    ];
+    // κ̃_R = 0.62: α̃* = 0.007, every line on the pancake side is shorter than one seed cell.
+    for k in [0.3, 0.45, 0.6, 0.62] {
+        let lines = transition_lines(mr(k, 1.0), &win, &opts).unwrap();
+        let (gs, as_) = critical_point(k).unwrap();
+        // Window units: α̃ span 1, γ̃ span 5.
+        let dist = |p: &elastocap_shape::LinePoint| (p.x - as_).abs().hypot((p.gamma_r - gs) / 5.0);
+        for kind in want {
+            let at_cp = lines
+                .iter()
+                .filter(|l| l.kind == kind)
+                .filter(|l| {
+                    let (a, b) = (&l.points[0], l.points.last().unwrap());
+                    dist(a).min(dist(b)) < 1e-14
+                })
+                .count();
+            let kinds: Vec<LineKind> = lines.iter().map(|l| l.kind).collect();
+            assert_eq!(at_cp, 1, "κ̃_R = {k}: {kind:?} in {kinds:?}");
+        }
+    }
+}
