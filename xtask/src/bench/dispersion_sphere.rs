@@ -131,7 +131,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             "max rel. error of ω̃_R² vs mpmath (30 digits)",
             t,
             &format!(
-                "{} reference roots, l = 2..1000, stable and unstable",
+                "{} reference roots, l = 2..1000, stable and unstable; edge P_1 located to tol",
                 s1.len()
             ),
         ));
@@ -143,7 +143,10 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             e,
             "max rel. error of ω̃_R² vs mpmath (30 digits)",
             t,
-            &format!("{} reference roots, s = 2, 3", sh.len()),
+            &format!(
+                "{} reference roots, s = 2, 3; edges always to 1e-15 (pole ends)",
+                sh.len()
+            ),
         ));
     }
 
