@@ -7,6 +7,16 @@ use crate::mesh::{TetMesh, cross, dot, norm, sub};
 /// the radius–edge ratio does not exclude slivers at all), so counts here are conservative.
 pub const SLIVER_DIHEDRAL_DEG: f64 = 10.0;
 
+/// Outward unit normals of the four faces (face k opposite vertex k), on the stack: the sliver
+/// passes call the angle functions below millions of times.
+fn unit_face_normals(p: [[f64; 3]; 4]) -> [[f64; 3]; 4] {
+    crate::mesh::FACES.map(|f| {
+        let c = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
+        let l = norm(c);
+        [c[0] / l, c[1] / l, c[2] / l]
+    })
+}
+
 /// The six dihedral angles of a tetrahedron in radians, one per edge
 /// (01, 02, 03, 12, 13, 23).
 ///
@@ -21,15 +31,7 @@ pub const SLIVER_DIHEDRAL_DEG: f64 = 10.0;
 pub fn dihedral_angles(p: [[f64; 3]; 4]) -> [f64; 6] {
     // Outward face normals n_k (face opposite vertex k); the dihedral angle at the edge
     // shared by faces k and l is π − ∠(n_k, n_l).
-    let faces = crate::mesh::FACES;
-    let n: Vec<[f64; 3]> = faces
-        .iter()
-        .map(|f| {
-            let c = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
-            let l = norm(c);
-            [c[0] / l, c[1] / l, c[2] / l]
-        })
-        .collect();
+    let n = unit_face_normals(p);
     let pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
     // Edge (i, j) is shared by the faces opposite the other two vertices.
     pairs.map(|(i, j)| {
@@ -41,14 +43,7 @@ pub fn dihedral_angles(p: [[f64; 3]; 4]) -> [f64; 6] {
 
 /// The smallest and largest dihedral angles of a tetrahedron in radians (two arccos, not six).
 pub fn dihedral_extremes(p: [[f64; 3]; 4]) -> (f64, f64) {
-    let n: Vec<[f64; 3]> = crate::mesh::FACES
-        .iter()
-        .map(|f| {
-            let c = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
-            let l = norm(c);
-            [c[0] / l, c[1] / l, c[2] / l]
-        })
-        .collect();
+    let n = unit_face_normals(p);
     let (mut c_max, mut c_min) = (-1.0f64, 1.0f64);
     for k in 0..4 {
         for l in k + 1..4 {
@@ -60,24 +55,9 @@ pub fn dihedral_extremes(p: [[f64; 3]; 4]) -> (f64, f64) {
     (c_max.clamp(-1.0, 1.0).acos(), c_min.clamp(-1.0, 1.0).acos())
 }
 
-/// The smallest dihedral angle of a tetrahedron in radians (one arccos instead of six).
+/// The smallest dihedral angle of a tetrahedron in radians (the first of [`dihedral_extremes`]).
 pub fn min_dihedral_angle(p: [[f64; 3]; 4]) -> f64 {
-    let n: Vec<[f64; 3]> = crate::mesh::FACES
-        .iter()
-        .map(|f| {
-            let c = cross(sub(p[f[1]], p[f[0]]), sub(p[f[2]], p[f[0]]));
-            let l = norm(c);
-            [c[0] / l, c[1] / l, c[2] / l]
-        })
-        .collect();
-    // The dihedral angle θ at the edge of faces k, l has cos θ = −n_k·n_l: smallest θ, largest cos.
-    let mut c_max = -1.0f64;
-    for k in 0..4 {
-        for l in k + 1..4 {
-            c_max = c_max.max(-dot(n[k], n[l]));
-        }
-    }
-    c_max.clamp(-1.0, 1.0).acos()
+    dihedral_extremes(p).0
 }
 
 /// Radius ratio 3·r_in/R_circ: 1 for the regular tetrahedron, 0 for a flat one.
