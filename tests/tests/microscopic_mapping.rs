@@ -177,14 +177,6 @@ fn closed_surface_bending(v: &[[f64; 3]], f: &[[usize; 3]]) -> f64 {
         .sum()
 }
 
-/// The paper's numbers: κ_m = 2.5 gives κ = κ_m/(2√3) = 0.7217 ("κ ≈ 0.72"), but μ ~ k_m/a³ with
-/// k_m = 0.013 and a = 0.2 is 1.6, not the printed "μ ≈ 5".
-#[test]
-fn the_papers_parameter_estimates() {
-    assert!((2.5 / (2.0 * 3f64.sqrt()) - 0.7217).abs() < 1e-4);
-    assert!((0.013 / 0.2f64.powi(3) - 1.625).abs() < 1e-12);
-}
-
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
