@@ -134,17 +134,14 @@ pub fn write(rows: &[Row], report: &Path, meta: &Meta) -> anyhow::Result<()> {
 }
 
 fn plot_area(dir: &Path, stem: &str, chart: &Chart) -> anyhow::Result<()> {
-    // Reuse the scene writer: a context named after the file stem writes <stem>.svg and .png.
-    let name: &'static str = Box::leak(stem.to_string().into_boxed_str());
-    let mut ctx = crate::ctx::Ctx::new(name, "", false, dir, false);
-    plot::save_custom(
-        &mut ctx,
-        "",
+    plot::save_custom_to(
+        &dir.join(stem),
         (1000, 650),
         &plot::Grid {
             rows: 1,
             cols: 1,
             charts: std::slice::from_ref(chart),
         },
-    )
+    )?;
+    Ok(())
 }

@@ -157,7 +157,7 @@ struct Figure<'a> {
 }
 
 impl Draw for Figure<'_> {
-    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> anyhow::Result<()> {
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> plot::Result<()> {
         let (left, right) = area.split_horizontally(760);
         draw_cut(&left, self.mesh, self.topo, &self.q_text)?;
         let cells = right.split_evenly((2, 1));
@@ -175,7 +175,7 @@ fn draw_cut<DB: DrawingBackend>(
     m: &TetMesh,
     topo: &Topology,
     text: &str,
-) -> anyhow::Result<()> {
+) -> plot::Result<()> {
     use std::collections::HashMap;
     let (w, h) = area.dim_in_pixel();
     area.draw(&Text::new(
