@@ -1,0 +1,27 @@
+//! The microscopic ball-spring model of active elastocapillarity (Methods, "Numerics",
+//! "Microscopic Model" and "Numerical Methods"; Fig. MicroscopicModel, Fig. Nonlineartheory d–e).
+//!
+//! A disordered tetrahedral mesh of a ball ([`elastocap_mesh`]) carries the energy of
+//! Eq. MicroscopicEnergy, F = F_spring + F_bend + F_vol:
+//! Mooney–Rivlin springs on every edge (Eq. MicroscopicEnergySpring), surface springs pre-stressed
+//! to extension λ_m < 1 (the active, dilational surface), the discrete bending energy of
+//! Eq. DiscreteBending over neighbouring surface triangles, and the volume penalty of
+//! Eq. VolumeConstraint.
+#![warn(missing_docs)]
+#![allow(clippy::needless_range_loop)]
+
+pub mod continuum;
+mod error;
+pub mod fit;
+mod hessian;
+mod model;
+pub mod solve;
+pub mod sweep;
+
+pub use error::Error;
+pub use hessian::{Objective, SparsePattern};
+pub use model::{
+    BendingReference, Conventions, Material, Model, SpringConstant, SurfaceModel, SurfaceStiffness,
+    TermEnergies,
+};
+mod terms;

@@ -1,0 +1,46 @@
+//! Minimisers of an [`Objective`](crate::Objective): the relaxation of the spring mesh at each
+//! step of the continuation in the activity λ_m (Methods, "Numerics").
+//!
+//! The paper relaxes the mesh with SciPy's BFGS to a gradient norm of 10⁻²; here the mesh is
+//! relaxed much more tightly (‖g‖∞ = 10⁻⁸ by default) so that shapes and the snap-through
+//! points of the continuation do not depend on the stopping rule.
+//!
+//! # Methods
+//!
+//! * [`Newton`] — sparse Newton on the free dofs (fixed dofs removed from the system). The
+//!   Hessian's symbolic Cholesky analysis (faer, AMD ordering) is done once in [`Newton::new`]
+//!   and reused by every numeric factorisation. Indefinite Hessians — near folds of the
+//!   continuation, where the Hessian becomes singular — are handled by factorising H + τI with
+//!   the smallest τ of 0, τ_min·10ᵏ that succeeds (τ_min = 10⁻⁸ max|H_ii|; each iteration starts
+//!   from a tenth of the previous τ, Levenberg–Marquardt style; Nocedal & Wright, "Cholesky
+//!   with added multiple of the identity"), so every direction is a descent direction. The
+//!   report can carry an estimate of the lowest eigenvalue of the reduced Hessian at the
+//!   solution, the stability test of the continuation.
+//! * [`lbfgs`] — limited-memory BFGS with a strong-Wolfe line search, for meshes too large to
+//!   factorise. Linear convergence; expect many more iterations.
+//!
+//! # Accuracy: `gradient_tol`
+//!
+//! Both stop when ‖g‖∞ over the free dofs is at or below `gradient_tol`
+//! ([`NewtonOptions::gradient_tol`], [`LbfgsOptions::gradient_tol`]). That is the one accuracy
+//! knob. Reaching 10⁻⁸ on energies of order 1–100 needs steps whose energy change is below what
+//! F can resolve in floating point (|ΔF| ≲ ε|F|), where a plain Armijo test is decided by
+//! round-off. The line searches therefore accept a step either by Armijo (c1 = 10⁻⁴) or, when
+//! |ΔF| ≤ 100 ε max(1, |F|), if the gradient norm ‖g‖₂ decreased; Newton also accepts the full
+//! step when the quadratic model predicts a change below that level, the observed change is at
+//! most 1000 times it, and ‖g‖₂ decreased. When no acceptable step exists the solver stops with
+//! [`StopReason::LineSearchFailed`]: the tolerance is below what this objective's round-off
+//! allows.
+//!
+//! Not converging is never an error: the [`SolveReport`] says `converged: false` and why.
+//! Errors are for invalid options or input and for genuine linear-algebra failures.
+
+mod common;
+mod lbfgs;
+mod newton;
+#[cfg(test)]
+mod test_objectives;
+
+pub use common::{SolveReport, StopReason};
+pub use lbfgs::{LbfgsOptions, lbfgs};
+pub use newton::{Newton, NewtonOptions};

@@ -1,0 +1,1135 @@
+//! Safeguarded sparse Newton minimisation (modified Cholesky with an added multiple of the
+//! identity, round-off-aware backtracking line search).
+//!
+//! See the [module docs](super) for the method and the accuracy knob.
+
+use std::fmt;
+use std::time::Instant;
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+use nalgebra::{DMatrix, SymmetricEigen};
+
+use super::common::{
+    ARMIJO_C1, SolveReport, StopReason, all_finite, check_fixed, check_tol_iter, check_x, dot,
+    energy_noise, free_dofs, gather, norm_inf, norm2,
+};
+use crate::{Error, Objective, SparsePattern};
+
+/// Relative size of the smallest non-zero shift: τ_min = 1e-8 · max|H_ii|.
+const SHIFT_MIN_REL: f64 = 1e-8;
+/// Factor by which the shift grows after a failed factorisation.
+const SHIFT_GROWTH: f64 = 10.0;
+/// Factorisation attempts per Hessian before giving up (τ then exceeds 10⁴⁰ max|H_ii|, far past
+/// the Gershgorin bound that guarantees positive definiteness).
+const MAX_FACTOR_ATTEMPTS: usize = 60;
+/// Trial points per line search.
+const MAX_BACKTRACK: usize = 40;
+/// Line searches per Newton iteration (each retry with a larger shift, i.e. a shorter, more
+/// gradient-like direction).
+const LINE_SEARCH_RETRIES: usize = 3;
+/// Lanczos steps of the lowest-eigenvalue estimate.
+const LANCZOS_STEPS: usize = 30;
+
+/// Options of [`Newton`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct NewtonOptions {
+    /// Stop when ‖g‖∞ over the free dofs is at or below this (default 1e-8). This is the
+    /// accuracy knob: the solver keeps iterating until it is met, the iteration budget runs out
+    /// or no acceptable step exists.
+    pub gradient_tol: f64,
+    /// Maximum number of Newton steps (default 200).
+    pub max_iterations: usize,
+    /// Dofs held at their initial value: removed from the linear systems, never moved, and left
+    /// out of ‖g‖∞. Use them for gauge fixing of rigid modes or for pinned boundaries.
+    pub fixed: Vec<usize>,
+    /// Estimate the lowest eigenvalue of the reduced Hessian at the final point (default
+    /// `true`); see [`SolveReport::lowest_eigenvalue`] and [`Newton`]. Costs one extra Hessian
+    /// evaluation, one or more factorisations and up to 30 triangular solves.
+    pub lowest_eigenvalue: bool,
+}
+
+impl Default for NewtonOptions {
+    fn default() -> Self {
+        NewtonOptions {
+            gradient_tol: 1e-8,
+            max_iterations: 200,
+            fixed: Vec::new(),
+            lowest_eigenvalue: true,
+        }
+    }
+}
+
+impl NewtonOptions {
+    /// Checks the options for an objective with `dim` unknowns: `gradient_tol` finite and > 0,
+    /// `max_iterations` ≥ 1, every fixed dof < `dim` and listed once.
+    pub fn validate(&self, dim: usize) -> Result<(), Error> {
+        check_tol_iter(self.gradient_tol, self.max_iterations)?;
+        check_fixed(&self.fixed, dim)
+    }
+}
+
+/// The Hessian restricted to the free dofs: a lower-triangle CSC pattern plus, for each of its
+/// entries, the position of the same entry in the full pattern's values.
+#[derive(Debug, Clone)]
+struct Reduced {
+    /// The reduced pattern (order = number of free dofs).
+    pattern: SparsePattern,
+    /// `map[k]` = index into the full values of reduced entry `k`.
+    map: Vec<usize>,
+    /// Position of the diagonal entry of each reduced column.
+    diag: Vec<usize>,
+}
+
+impl Reduced {
+    /// Drops the rows and columns of the fixed dofs. `full` must be valid and store its whole
+    /// diagonal; `free` increasing.
+    fn new(full: &SparsePattern, free: &[usize]) -> Self {
+        let mut red_of = vec![usize::MAX; full.n];
+        for (k, &i) in free.iter().enumerate() {
+            red_of[i] = k;
+        }
+        let mut col_ptr = Vec::with_capacity(free.len() + 1);
+        let mut row_idx = Vec::new();
+        let mut map = Vec::new();
+        let mut diag = Vec::with_capacity(free.len());
+        col_ptr.push(0);
+        for (jr, &j) in free.iter().enumerate() {
+            for kk in full.col_ptr[j]..full.col_ptr[j + 1] {
+                let r = red_of[full.row_idx[kk]];
+                if r != usize::MAX {
+                    if r == jr {
+                        diag.push(row_idx.len());
+                    }
+                    row_idx.push(r);
+                    map.push(kk);
+                }
+            }
+            col_ptr.push(row_idx.len());
+        }
+        Reduced {
+            pattern: SparsePattern {
+                n: free.len(),
+                col_ptr,
+                row_idx,
+            },
+            map,
+            diag,
+        }
+    }
+}
+
+/// The sparse factorisation machinery: faer's symbolic Cholesky (fill-reducing AMD ordering and
+/// elimination tree, computed once) plus the numeric factor and workspace it fills.
+struct Factor {
+    symbolic: SymbolicCholesky<usize>,
+    l_values: Vec<f64>,
+    mem: MemBuffer,
+}
+
+impl Factor {
+    fn new(p: &SparsePattern) -> Result<Self, Error> {
+        let la = |what: String| Error::LinearAlgebra { what };
+        // The reduced pattern is a valid sorted lower-triangle CSC matrix by construction, so
+        // `new_checked` cannot panic.
+        let sym_ref = SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx);
+        let symbolic = factorize_symbolic_cholesky(
+            sym_ref,
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| la(format!("symbolic Cholesky analysis: {e:?}")))?;
+        let req = StackReq::any_of(&[
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+        ]);
+        let mem = MemBuffer::try_new(req)
+            .map_err(|_| la("out of memory for the factorisation workspace".into()))?;
+        let mut l_values = Vec::new();
+        l_values
+            .try_reserve_exact(symbolic.len_val())
+            .map_err(|_| la("out of memory for the Cholesky factor".into()))?;
+        l_values.resize(symbolic.len_val(), 0.0);
+        Ok(Factor {
+            symbolic,
+            l_values,
+            mem,
+        })
+    }
+
+    /// Numeric LLᵀ of the matrix with pattern `p` and lower-triangle `values`; `false` on a
+    /// non-positive pivot (the matrix is not numerically positive definite).
+    fn factorize(&mut self, p: &SparsePattern, values: &[f64]) -> bool {
+        let sym_ref = SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx);
+        let a = SparseColMatRef::new(sym_ref, values);
+        self.symbolic
+            .factorize_numeric_llt(
+                &mut self.l_values,
+                a,
+                Side::Lower,
+                LltRegularization::default(),
+                Par::Seq,
+                MemStack::new(&mut self.mem),
+                Default::default(),
+            )
+            .is_ok()
+    }
+
+    /// rhs ← A⁻¹ rhs with the last successful factorisation.
+    fn solve(&mut self, rhs: &mut [f64]) {
+        let n = rhs.len();
+        LltRef::new(&self.symbolic, &self.l_values).solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.mem),
+        );
+    }
+}
+
+/// Scale information of a reduced Hessian, for choosing shifts.
+#[derive(Debug, Clone, Copy)]
+struct ShiftScale {
+    /// max |H_ii| (1 if the diagonal vanishes).
+    scale: f64,
+    /// Smallest useful shift, [`SHIFT_MIN_REL`] · scale.
+    tau_min: f64,
+    /// Smallest shift that can possibly succeed: H + τI needs a positive diagonal, so
+    /// τ > −min H_ii; we start at −min H_ii + 1e-3 · scale when the diagonal is not positive.
+    tau_first: f64,
+}
+
+/// A sparse Newton minimiser bound to one Hessian pattern and one set of fixed dofs.
+///
+/// [`Newton::new`] drops the fixed dofs' rows and columns from the objective's Hessian pattern
+/// and runs faer's symbolic Cholesky analysis (AMD fill-reducing ordering, elimination tree,
+/// simplicial or supernodal structure) once; [`Newton::minimize`] reuses it for every numeric
+/// factorisation, across calls — warm-started minimisations along a continuation cost only
+/// numeric work.
+///
+/// # The lowest eigenvalue
+///
+/// With [`NewtonOptions::lowest_eigenvalue`], the Hessian is re-evaluated at the final point and
+/// factorised as H + τI with the smallest τ ≥ 0 that succeeds (τ = 0 whenever H is numerically
+/// positive definite). Thirty (at most) Lanczos steps on (H + τI)⁻¹ — Krylov-accelerated inverse
+/// iteration — give a Ritz vector y for the eigenvalue of H nearest −τ, i.e. the lowest one, and
+/// the report holds its Rayleigh quotient yᵀHy / yᵀy with the un-shifted H. When τ = 0 this
+/// converges to λ_min (to ~1e-12 relative for a separated eigenvalue). When the final Hessian is
+/// indefinite (τ > 0), y is a direction of negative curvature and the value is a negative upper
+/// bound on λ_min that is exact once the Lanczos iteration has converged. `None` only when the
+/// option is off, there are no free dofs, or the final Hessian is not finite.
+///
+/// The spectrum is that of the **reduced** Hessian (free dofs only). It differs from the
+/// non-rigid part of the full Hessian's spectrum, but for an energy invariant under rigid
+/// motions, fixing six dofs that remove the rigid modes is an exact gauge fixing: the reduced
+/// Hessian is positive definite iff the full one is positive semi-definite with exactly the
+/// rigid null space, so the sign of the estimate is a valid stability test.
+pub struct Newton {
+    opts: NewtonOptions,
+    /// The full pattern, to check that `minimize` is handed the same Hessian structure.
+    pattern: SparsePattern,
+    free: Vec<usize>,
+    reduced: Reduced,
+    /// `None` only when every dof is fixed.
+    factor: Option<Factor>,
+    h_full: Vec<f64>,
+    /// Reduced Hessian values (un-shifted).
+    h_red: Vec<f64>,
+    /// Shifted values handed to the factorisation.
+    h_fac: Vec<f64>,
+    g_full: Vec<f64>,
+    g_trial_full: Vec<f64>,
+    x_trial: Vec<f64>,
+    /// Gradient over the free dofs.
+    g: Vec<f64>,
+    g_trial: Vec<f64>,
+    /// Newton direction over the free dofs.
+    d: Vec<f64>,
+    /// Accept steps by the gradient-norm test when energy differences are round-off. Off only
+    /// in tests that show pure Armijo fails.
+    roundoff_acceptance: bool,
+}
+
+impl fmt::Debug for Newton {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Newton")
+            .field("opts", &self.opts)
+            .field("dim", &self.pattern.n)
+            .field("free", &self.free.len())
+            .field("reduced_nnz", &self.reduced.pattern.nnz())
+            .field("factor_nnz", &self.factor_nnz())
+            .finish()
+    }
+}
+
+/// Outcome of one line search.
+enum Step {
+    /// Accepted; the new energy.
+    Accepted(f64),
+    /// No acceptable point along the direction.
+    Failed,
+}
+
+impl Newton {
+    /// Validates `opts` against `obj`, builds the reduced Hessian pattern (fixed dofs removed)
+    /// and computes its symbolic Cholesky factorisation.
+    ///
+    /// Errors: invalid options ([`Error::InvalidParameter`], [`Error::InvalidInput`]); an
+    /// invalid Hessian pattern, one of the wrong order, or one missing a diagonal entry
+    /// ([`Error::InvalidInput`]); the symbolic analysis or its memory failing
+    /// ([`Error::LinearAlgebra`]).
+    pub fn new(obj: &impl Objective, opts: NewtonOptions) -> Result<Self, Error> {
+        let dim = obj.dim();
+        opts.validate(dim)?;
+        let pattern = obj.hessian_pattern();
+        pattern.validate()?;
+        if pattern.n != dim {
+            return Err(Error::InvalidInput {
+                what: format!(
+                    "Hessian pattern has order {}, objective has {dim} unknowns",
+                    pattern.n
+                ),
+            });
+        }
+        if let Some(j) = (0..dim).find(|&j| pattern.find(j, j).is_none()) {
+            return Err(Error::InvalidInput {
+                what: format!("Hessian pattern lacks diagonal entry ({j}, {j})"),
+            });
+        }
+        let free = free_dofs(&opts.fixed, dim);
+        let reduced = Reduced::new(pattern, &free);
+        let n = free.len();
+        let factor = if n > 0 {
+            Some(Factor::new(&reduced.pattern)?)
+        } else {
+            None
+        };
+        let nnz_red = reduced.pattern.nnz();
+        Ok(Newton {
+            opts,
+            pattern: pattern.clone(),
+            free,
+            reduced,
+            factor,
+            h_full: vec![0.0; pattern.nnz()],
+            h_red: vec![0.0; nnz_red],
+            h_fac: vec![0.0; nnz_red],
+            g_full: vec![0.0; dim],
+            g_trial_full: vec![0.0; dim],
+            x_trial: vec![0.0; dim],
+            g: vec![0.0; n],
+            g_trial: vec![0.0; n],
+            d: vec![0.0; n],
+            roundoff_acceptance: true,
+        })
+    }
+
+    /// The options this solver was built with.
+    pub fn options(&self) -> &NewtonOptions {
+        &self.opts
+    }
+
+    /// The free (not fixed) dofs, increasing: the unknowns of the reduced system.
+    pub fn free_dofs(&self) -> &[usize] {
+        &self.free
+    }
+
+    /// Number of stored entries of the Cholesky factor (fill included); 0 without free dofs.
+    pub fn factor_nnz(&self) -> usize {
+        self.factor.as_ref().map_or(0, |f| f.symbolic.len_val())
+    }
+
+    /// Minimises `obj` from `x` (overwritten with the last accepted iterate; fixed dofs are
+    /// never changed).
+    ///
+    /// Each iteration evaluates the Hessian, factorises H + τI on the free dofs with the
+    /// smallest shift τ ≥ 0 of the sequence 0, τ_min·10ᵏ that gives a positive-definite
+    /// factor (starting from a tenth of the previous iteration's τ), solves for the Newton
+    /// direction and backtracks along it with a round-off-aware acceptance test (module docs).
+    ///
+    /// `obj` must have the dimension and Hessian pattern the solver was built with. Errors only
+    /// for invalid input (wrong length, non-finite `x`, another pattern) or when no shift up to
+    /// 10⁴⁰ max|H_ii| can be factorised ([`Error::LinearAlgebra`]). Not converging is reported
+    /// in the [`SolveReport`], never as an error.
+    pub fn minimize(&mut self, obj: &impl Objective, x: &mut [f64]) -> Result<SolveReport, Error> {
+        let t0 = Instant::now();
+        let dim = self.pattern.n;
+        if obj.dim() != dim {
+            return Err(Error::InvalidInput {
+                what: format!(
+                    "objective has {} unknowns, solver was built for {dim}",
+                    obj.dim()
+                ),
+            });
+        }
+        let p = obj.hessian_pattern();
+        if p.n != dim || p.col_ptr != self.pattern.col_ptr || p.row_idx != self.pattern.row_idx {
+            return Err(Error::InvalidInput {
+                what: "objective's Hessian pattern differs from the one the solver was built for"
+                    .into(),
+            });
+        }
+        check_x(x, dim)?;
+
+        let mut rep = SolveReport {
+            converged: false,
+            stop: StopReason::MaxIterations,
+            iterations: 0,
+            gradient_inf: f64::NAN,
+            energy: f64::NAN,
+            factorizations: 0,
+            max_shift: 0.0,
+            final_shift: 0.0,
+            lowest_eigenvalue: None,
+            seconds: 0.0,
+        };
+        let mut f = obj.gradient(x, &mut self.g_full);
+        gather(&self.g_full, &self.free, &mut self.g);
+        let mut ginf = norm_inf(&self.g);
+        let mut tau_prev = 0.0f64;
+        let stop = if !f.is_finite() || !ginf.is_finite() {
+            StopReason::NonFinite
+        } else {
+            loop {
+                if ginf <= self.opts.gradient_tol {
+                    break StopReason::GradientTolerance;
+                }
+                if rep.iterations >= self.opts.max_iterations {
+                    break StopReason::MaxIterations;
+                }
+                if !self.eval_hessian(obj, x) {
+                    break StopReason::NonFinite;
+                }
+                let sc = self.shift_scale();
+                let mut tau_try = if tau_prev / 10.0 >= sc.tau_min {
+                    tau_prev / 10.0
+                } else {
+                    0.0
+                };
+                let mut accepted = None;
+                for _ in 0..=LINE_SEARCH_RETRIES {
+                    let tau = self.factorize_shifted(tau_try, sc, &mut rep.factorizations)?;
+                    let Some(factor) = self.factor.as_mut() else {
+                        // No free dofs: ginf = 0 and we stopped above.
+                        break;
+                    };
+                    for (d, g) in self.d.iter_mut().zip(&self.g) {
+                        *d = -g;
+                    }
+                    factor.solve(&mut self.d);
+                    let gd = dot(&self.g, &self.d);
+                    tau_try = (tau * 100.0).max(1e-4 * sc.scale);
+                    if !all_finite(&self.d) || !(gd < 0.0) {
+                        continue;
+                    }
+                    // dᵀ(H + τI)d = −gᵀd, so the model curvature dᵀHd comes for free.
+                    let dhd = -gd - tau * dot(&self.d, &self.d);
+                    if let Step::Accepted(f_new) = self.line_search(obj, x, f, gd, dhd) {
+                        accepted = Some((f_new, tau));
+                        break;
+                    }
+                }
+                let Some((f_new, tau)) = accepted else {
+                    break StopReason::LineSearchFailed;
+                };
+                f = f_new;
+                tau_prev = tau;
+                rep.max_shift = rep.max_shift.max(tau);
+                rep.final_shift = tau;
+                rep.iterations += 1;
+                ginf = norm_inf(&self.g);
+            }
+        };
+        rep.stop = stop;
+        rep.converged = stop == StopReason::GradientTolerance;
+        rep.energy = f;
+        rep.gradient_inf = ginf;
+        if self.opts.lowest_eigenvalue && stop != StopReason::NonFinite {
+            rep.lowest_eigenvalue = self.lowest_eigenvalue(obj, x, &mut rep.factorizations);
+        }
+        rep.seconds = t0.elapsed().as_secs_f64();
+        Ok(rep)
+    }
+
+    /// Fills `h_red` with the reduced Hessian at `x`; `false` if it is not finite.
+    fn eval_hessian(&mut self, obj: &impl Objective, x: &[f64]) -> bool {
+        obj.hessian_values(x, &mut self.h_full);
+        for (h, &k) in self.h_red.iter_mut().zip(&self.reduced.map) {
+            *h = self.h_full[k];
+        }
+        all_finite(&self.h_red)
+    }
+
+    fn shift_scale(&self) -> ShiftScale {
+        let mut max_abs = 0.0f64;
+        let mut min_diag = f64::INFINITY;
+        for &k in &self.reduced.diag {
+            max_abs = max_abs.max(self.h_red[k].abs());
+            min_diag = min_diag.min(self.h_red[k]);
+        }
+        let scale = if max_abs > 0.0 { max_abs } else { 1.0 };
+        let tau_min = SHIFT_MIN_REL * scale;
+        let tau_first = if min_diag <= 0.0 {
+            -min_diag + 1e-3 * scale
+        } else {
+            tau_min
+        };
+        ShiftScale {
+            scale,
+            tau_min,
+            tau_first,
+        }
+    }
+
+    /// Factorises H + τI (H = `h_red`) for τ = `tau_start` and, on failure, larger shifts;
+    /// returns the τ that succeeded. Shifts that cannot succeed (τ ≤ −min H_ii) are skipped.
+    fn factorize_shifted(
+        &mut self,
+        tau_start: f64,
+        sc: ShiftScale,
+        count: &mut usize,
+    ) -> Result<f64, Error> {
+        let Some(factor) = self.factor.as_mut() else {
+            return Ok(0.0);
+        };
+        let mut tau = tau_start;
+        if tau > 0.0 && tau < sc.tau_first {
+            tau = sc.tau_first;
+        }
+        for _ in 0..MAX_FACTOR_ATTEMPTS {
+            self.h_fac.copy_from_slice(&self.h_red);
+            for &k in &self.reduced.diag {
+                self.h_fac[k] += tau;
+            }
+            *count += 1;
+            if factor.factorize(&self.reduced.pattern, &self.h_fac) {
+                return Ok(tau);
+            }
+            tau = (tau * SHIFT_GROWTH).max(sc.tau_first);
+        }
+        Err(Error::LinearAlgebra {
+            what: format!(
+                "H + τI not positive definite even for τ = {tau:e} (max |H_ii| = {:e})",
+                sc.scale
+            ),
+        })
+    }
+
+    /// Backtracking along `d` from `x` (energy `f`, slope `gd` = gᵀd < 0, model curvature
+    /// `dhd` = dᵀHd). On acceptance `x`, `g` (and `g_full`) hold the new point.
+    fn line_search(
+        &mut self,
+        obj: &impl Objective,
+        x: &mut [f64],
+        f: f64,
+        gd: f64,
+        dhd: f64,
+    ) -> Step {
+        let gnorm = norm2(&self.g);
+        let dinf = norm_inf(&self.d);
+        let xinf = norm_inf(x).max(1.0);
+        let mut alpha = 1.0f64;
+        for _ in 0..MAX_BACKTRACK {
+            if alpha * dinf <= f64::EPSILON * xinf {
+                break; // the step no longer changes x
+            }
+            self.x_trial.copy_from_slice(x);
+            for (&i, &d) in self.free.iter().zip(&self.d) {
+                self.x_trial[i] += alpha * d;
+            }
+            let ft = obj.gradient(&self.x_trial, &mut self.g_trial_full);
+            gather(&self.g_trial_full, &self.free, &mut self.g_trial);
+            if !(ft.is_finite() && all_finite(&self.g_trial)) {
+                alpha *= 0.1;
+                continue;
+            }
+            let df = ft - f;
+            let noise = energy_noise(f, ft);
+            let armijo = df <= ARMIJO_C1 * alpha * gd;
+            let accept = armijo || {
+                let pred = alpha * gd + 0.5 * alpha * alpha * dhd;
+                // Energy change below what F resolves (or, for the full step, a predicted
+                // change below it and an observed one not far above): judge by ‖g‖₂.
+                self.roundoff_acceptance
+                    && (df.abs() <= noise
+                        || (alpha == 1.0 && pred.abs() <= noise && df <= 1e3 * noise))
+                    && norm2(&self.g_trial) < gnorm
+            };
+            if accept {
+                x.copy_from_slice(&self.x_trial);
+                std::mem::swap(&mut self.g, &mut self.g_trial);
+                std::mem::swap(&mut self.g_full, &mut self.g_trial_full);
+                return Step::Accepted(ft);
+            }
+            alpha = if df > noise {
+                // Minimiser of the quadratic through f, gd and ft, safeguarded.
+                let aq = -gd * alpha * alpha / (2.0 * (df - gd * alpha));
+                aq.clamp(0.1 * alpha, 0.5 * alpha)
+            } else {
+                0.5 * alpha
+            };
+        }
+        Step::Failed
+    }
+
+    /// The lowest-eigenvalue estimate described on [`Newton`].
+    fn lowest_eigenvalue(
+        &mut self,
+        obj: &impl Objective,
+        x: &[f64],
+        count: &mut usize,
+    ) -> Option<f64> {
+        let n = self.free.len();
+        if n == 0 || !self.eval_hessian(obj, x) {
+            return None;
+        }
+        let sc = self.shift_scale();
+        self.factorize_shifted(0.0, sc, count).ok()?;
+        let factor = self.factor.as_mut()?;
+        let m = LANCZOS_STEPS.min(n);
+        // Deterministic, structure-free start vector (splitmix64 hash of the index).
+        let mut v0: Vec<f64> = (0..n as u64)
+            .map(|i| {
+                let mut z = i.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                z ^= z >> 31;
+                (z >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            })
+            .collect();
+        let nv = norm2(&v0);
+        if !(nv > 0.0) {
+            return None;
+        }
+        v0.iter_mut().for_each(|a| *a /= nv);
+        let mut basis: Vec<Vec<f64>> = vec![v0];
+        let mut alphas: Vec<f64> = Vec::with_capacity(m);
+        let mut betas: Vec<f64> = Vec::with_capacity(m);
+        let mut ritz: Option<DVecRitz> = None;
+        for j in 0..m {
+            let mut w = basis[j].clone();
+            factor.solve(&mut w);
+            if !all_finite(&w) {
+                break;
+            }
+            let a = dot(&w, &basis[j]);
+            // Full re-orthogonalisation (twice is enough), which also removes the three-term
+            // recurrence's α v_j and β v_{j−1}.
+            for _ in 0..2 {
+                for v in &basis {
+                    let c = dot(&w, v);
+                    w.iter_mut().zip(v).for_each(|(wi, vi)| *wi -= c * vi);
+                }
+            }
+            alphas.push(a);
+            let b = norm2(&w);
+            let r = tridiag_top(&alphas, &betas)?;
+            let theta = r.theta;
+            let resid = b * r.s.last().copied().unwrap_or(0.0).abs();
+            ritz = Some(r);
+            if !(b > 1e-14 * theta.abs()) || resid <= 1e-13 * theta.abs() || j + 1 == m {
+                break;
+            }
+            w.iter_mut().for_each(|wi| *wi /= b);
+            betas.push(b);
+            basis.push(w);
+        }
+        let r = ritz?;
+        let mut y = vec![0.0; n];
+        for (v, &s) in basis.iter().zip(&r.s) {
+            y.iter_mut().zip(v).for_each(|(yi, vi)| *yi += s * vi);
+        }
+        let yy = dot(&y, &y);
+        if !(yy > 0.0) {
+            return None;
+        }
+        let mut hy = vec![0.0; n];
+        self.reduced.pattern.mul_vec(&self.h_red, &y, &mut hy);
+        let lambda = dot(&y, &hy) / yy;
+        lambda.is_finite().then_some(lambda)
+    }
+}
+
+/// The largest Ritz value of a Lanczos tridiagonal matrix and its eigenvector.
+struct DVecRitz {
+    theta: f64,
+    s: Vec<f64>,
+}
+
+/// Largest eigenpair of the symmetric tridiagonal matrix with diagonal `alphas` and
+/// off-diagonal `betas` (`betas.len() + 1 == alphas.len()`).
+fn tridiag_top(alphas: &[f64], betas: &[f64]) -> Option<DVecRitz> {
+    let k = alphas.len();
+    let t = DMatrix::from_fn(k, k, |i, j| {
+        if i == j {
+            alphas[i]
+        } else if i == j + 1 {
+            betas[j]
+        } else if j == i + 1 {
+            betas[i]
+        } else {
+            0.0
+        }
+    });
+    let eig = SymmetricEigen::try_new(t, f64::EPSILON, 10_000)?;
+    let (imax, &theta) = eig
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
+    let s = eig.eigenvectors.column(imax).iter().copied().collect();
+    Some(DVecRitz { theta, s })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_objectives::{
+        Chain, Grid, max_diff, no_site, rosenbrock, tridiagonal_quadratic,
+    };
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn opts(tol: f64) -> NewtonOptions {
+        NewtonOptions {
+            gradient_tol: tol,
+            ..Default::default()
+        }
+    }
+
+    fn solve(obj: &impl Objective, o: NewtonOptions, x: &mut [f64]) -> SolveReport {
+        let mut newton = Newton::new(obj, o).unwrap();
+        newton.minimize(obj, x).unwrap()
+    }
+
+    #[test]
+    fn chained_rosenbrock_to_all_ones() {
+        let n = 30;
+        let obj = rosenbrock(n);
+        let mut x = vec![0.0; n];
+        let rep = solve(&obj, opts(1e-10), &mut x);
+        eprintln!("rosenbrock: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert_eq!(rep.stop, StopReason::GradientTolerance);
+        assert!(rep.gradient_inf <= 1e-10);
+        assert!(max_diff(&x, &vec![1.0; n]) <= 1e-8, "{x:?}");
+        assert!(rep.energy <= 1e-20);
+        let lam = rep.lowest_eigenvalue.unwrap();
+        assert!(lam > 0.0, "minimum must be stable: {lam}");
+    }
+
+    /// Translation-invariant chain of nonlinear 1D springs of rest length 0.7.
+    fn springs(n: usize) -> impl Objective {
+        Chain::new(n, 0.0, no_site, |_, a: f64, b: f64| {
+            let e = b - a - 0.7;
+            let g = e + e * e * e;
+            let h = 1.0 + 3.0 * e * e;
+            (0.5 * e * e + 0.25 * e.powi(4), [-g, g], [h, -h, h])
+        })
+    }
+
+    #[test]
+    fn zero_mode_is_gauge_fixed_by_one_dof() {
+        let n = 40;
+        let obj = springs(n);
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let x0: Vec<f64> = (0..n)
+            .map(|i| 0.3 + 0.5 * i as f64 + rng.random_range(-0.2..0.2))
+            .collect();
+        let mut x = x0.clone();
+        let o = NewtonOptions {
+            fixed: vec![0],
+            ..opts(1e-10)
+        };
+        let rep = solve(&obj, o, &mut x);
+        eprintln!("springs fixed: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert_eq!(x[0], x0[0], "fixed dof moved");
+        let exact: Vec<f64> = (0..n).map(|i| x0[0] + 0.7 * i as f64).collect();
+        assert!(max_diff(&x, &exact) <= 1e-10);
+        // Reduced Hessian = path Laplacian with node 0 removed: diag (2, …, 2, 1), off −1.
+        let lam = rep.lowest_eigenvalue.unwrap();
+        let exact_lam = 2.0 - 2.0 * (std::f64::consts::PI / (2 * n - 1) as f64).cos();
+        assert!((lam - exact_lam).abs() <= 1e-10, "{lam} vs {exact_lam}");
+
+        // Without the gauge fixing the Hessian is singular; the shifted factorisation copes
+        // and the zero mode shows up as λ_min ≈ 0.
+        let mut y = x0.clone();
+        let rep = solve(&obj, opts(1e-10), &mut y);
+        eprintln!("springs free: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        for i in 1..n {
+            assert!((y[i] - y[i - 1] - 0.7).abs() <= 1e-10);
+        }
+        assert!(rep.lowest_eigenvalue.unwrap().abs() <= 1e-8);
+    }
+
+    /// Σ (x_i² − 1)² + ½ Σ (x_i² − x_{i+1}²)²: minima at every x ∈ {±1}ⁿ, Hessian −4I at 0.
+    fn double_well(n: usize) -> impl Objective {
+        Chain::new(
+            n,
+            0.0,
+            |_, x: f64| {
+                let u = x * x - 1.0;
+                (u * u, 4.0 * x * u, 12.0 * x * x - 4.0)
+            },
+            |_, a: f64, b: f64| {
+                let beta = 0.5;
+                let u = a * a - b * b;
+                (
+                    beta * u * u,
+                    [4.0 * beta * a * u, -4.0 * beta * b * u],
+                    [
+                        beta * (8.0 * a * a + 4.0 * u),
+                        -8.0 * beta * a * b,
+                        beta * (8.0 * b * b - 4.0 * u),
+                    ],
+                )
+            },
+        )
+    }
+
+    #[test]
+    fn indefinite_start_reaches_a_minimum_monotonically() {
+        let n = 50;
+        let obj = double_well(n);
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let x0: Vec<f64> = (0..n).map(|_| 1e-3 * rng.random_range(-1.0..1.0)).collect();
+
+        // Plain Newton goes uphill here: d = −H⁻¹g has gᵀd > 0.
+        let mut g = vec![0.0; n];
+        let f0 = obj.gradient(&x0, &mut g);
+        let p = obj.hessian_pattern().clone();
+        let mut hv = vec![0.0; p.nnz()];
+        obj.hessian_values(&x0, &mut hv);
+        let h = DMatrix::from_fn(n, n, |i, j| p.find(i, j).map_or(0.0, |k| hv[k]));
+        let d = h
+            .lu()
+            .solve(&-nalgebra::DVector::from_column_slice(&g))
+            .unwrap();
+        let gd: f64 = g.iter().zip(d.iter()).map(|(a, b)| a * b).sum();
+        assert!(
+            gd > 0.0,
+            "plain Newton direction should be uphill, gᵀd = {gd}"
+        );
+
+        let mut x = x0.clone();
+        let rep = solve(&obj, opts(1e-10), &mut x);
+        eprintln!("double well: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert!(rep.max_shift > 0.0);
+        assert_eq!(rep.final_shift, 0.0);
+        for &xi in &x {
+            assert!((xi.abs() - 1.0).abs() <= 1e-8, "{xi}");
+        }
+        assert!(rep.lowest_eigenvalue.unwrap() > 1.0);
+
+        // Energy after k iterations (the solver is deterministic): non-increasing, up to the
+        // round-off band of the gradient-norm acceptance.
+        let mut energies = vec![f0];
+        for k in 1..=rep.iterations {
+            let mut xk = x0.clone();
+            let o = NewtonOptions {
+                max_iterations: k,
+                lowest_eigenvalue: false,
+                ..opts(1e-10)
+            };
+            let r = solve(&obj, o, &mut xk);
+            assert_eq!(r.iterations, k);
+            energies.push(r.energy);
+        }
+        eprintln!("double well energies: {energies:?}");
+        for w in energies.windows(2) {
+            assert!(w[1] <= w[0] + energy_noise(w[0], w[1]), "{energies:?}");
+        }
+        assert!(energies[0] - energies[energies.len() - 1] > 1.0);
+    }
+
+    #[test]
+    fn stiff_curvatures_from_1e_minus_3_to_1e7() {
+        let n = 41;
+        let obj = Chain::new(
+            n,
+            0.0,
+            move |i, x: f64| {
+                let c = 10f64.powf(-3.0 + 10.0 * i as f64 / (n - 1) as f64);
+                let e = x - 1.0 - 0.01 * i as f64;
+                (
+                    c * (0.5 * e * e + 0.25 * e.powi(4)),
+                    c * (e + e.powi(3)),
+                    c * (1.0 + 3.0 * e * e),
+                )
+            },
+            |_, a: f64, b: f64| {
+                let k = 1e-3;
+                (
+                    0.5 * k * (b - a).powi(2),
+                    [k * (a - b), k * (b - a)],
+                    [k, -k, k],
+                )
+            },
+        );
+        let mut x = vec![0.0; n];
+        let rep = solve(&obj, opts(1e-8), &mut x);
+        eprintln!("stiff: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert!(rep.gradient_inf <= 1e-8);
+        let lam = rep.lowest_eigenvalue.unwrap();
+        assert!(lam > 0.0 && lam < 2e-3, "{lam}");
+    }
+
+    /// F = 20 + Σ c (½ e² + ¼ e⁴), e = x − 1, c = 1e4: near the minimum the energy change of a
+    /// step is far below one ulp of 20.
+    fn offset_quadratic(n: usize) -> impl Objective {
+        Chain::new(
+            n,
+            20.0,
+            |_, x: f64| {
+                let c = 1e4;
+                let e = x - 1.0;
+                (
+                    c * (0.5 * e * e + 0.25 * e.powi(4)),
+                    c * (e + e.powi(3)),
+                    c * (1.0 + 3.0 * e * e),
+                )
+            },
+            |_, _, _| (0.0, [0.0; 2], [0.0; 3]),
+        )
+    }
+
+    #[test]
+    fn roundoff_regime_needs_the_gradient_norm_test() {
+        let n = 5;
+        let obj = offset_quadratic(n);
+        // Warm start 1e-10 off the minimum: ‖g‖∞ = 1e-6 > tol, while F − 20 = 5e-17 is below
+        // one ulp of 20 (3.6e-15), so F(x) == F(x + d) == 20 exactly.
+        let x0: Vec<f64> = (0..n)
+            .map(|i| 1.0 + 1e-10 * (1.0 + i as f64 / n as f64))
+            .collect();
+        assert_eq!(obj.energy(&x0), obj.energy(&vec![1.0; n]));
+
+        let o = NewtonOptions {
+            lowest_eigenvalue: false,
+            ..opts(1e-8)
+        };
+        let mut armijo_only = Newton::new(&obj, o.clone()).unwrap();
+        armijo_only.roundoff_acceptance = false;
+        let mut x = x0.clone();
+        let rep = armijo_only.minimize(&obj, &mut x).unwrap();
+        eprintln!("armijo only: {rep:?}");
+        assert!(!rep.converged);
+        assert_eq!(rep.stop, StopReason::LineSearchFailed);
+        assert!(rep.gradient_inf > 1e-8);
+        assert_eq!(x, x0, "no step may be accepted");
+
+        let mut x = x0.clone();
+        let rep = solve(&obj, o.clone(), &mut x);
+        eprintln!("full method: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert!(rep.gradient_inf <= 1e-8);
+        assert!(max_diff(&x, &vec![1.0; n]) <= 1e-12);
+
+        // From far away the full method also gets there.
+        let mut x: Vec<f64> = (0..n).map(|i| 1.5 - 0.2 * i as f64).collect();
+        let rep = solve(&obj, o, &mut x);
+        eprintln!("full method, cold: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+    }
+
+    #[test]
+    fn lowest_eigenvalue_of_the_tridiagonal_laplacian() {
+        let n = 100;
+        let pi = std::f64::consts::PI;
+        let lam = |k: usize| 2.0 - 2.0 * (k as f64 * pi / (n + 1) as f64).cos();
+        let obj = tridiagonal_quadratic(n, 0.0);
+        let mut x = vec![0.0; n];
+        let rep = solve(&obj, opts(1e-10), &mut x);
+        eprintln!("tridiagonal: {rep:?}");
+        assert!(rep.converged);
+        let est = rep.lowest_eigenvalue.unwrap();
+        eprintln!(
+            "λ_min est {est:e} exact {:e} diff {:e}",
+            lam(1),
+            est - lam(1)
+        );
+        assert!((est - lam(1)).abs() <= 1e-8);
+
+        // Shifted between λ1 and λ2: indefinite and unbounded below. Newton must still step
+        // (downhill, with τ > 0) and the estimate is the negative λ1 − σ.
+        let sigma = 0.5 * (lam(1) + lam(2));
+        let obj = tridiagonal_quadratic(n, sigma);
+        let mut x = vec![0.0; n];
+        let o = NewtonOptions {
+            max_iterations: 2,
+            ..opts(1e-10)
+        };
+        let rep = solve(&obj, o, &mut x);
+        eprintln!("shifted tridiagonal: {rep:?}");
+        assert!(!rep.converged);
+        assert_eq!(rep.stop, StopReason::MaxIterations);
+        assert_eq!(rep.iterations, 2);
+        assert!(rep.max_shift > 0.0);
+        assert!(rep.energy < -1.0);
+        let est = rep.lowest_eigenvalue.unwrap();
+        eprintln!("indefinite λ_min est {est:e} exact {:e}", lam(1) - sigma);
+        assert!((est - (lam(1) - sigma)).abs() <= 1e-8);
+    }
+
+    #[test]
+    fn max_iterations_is_reported_not_an_error() {
+        let obj = rosenbrock(10);
+        let mut x = vec![-1.2; 10];
+        let o = NewtonOptions {
+            max_iterations: 2,
+            ..Default::default()
+        };
+        let rep = solve(&obj, o, &mut x);
+        assert!(!rep.converged);
+        assert_eq!(rep.stop, StopReason::MaxIterations);
+        assert_eq!(rep.iterations, 2);
+        assert!(rep.gradient_inf > 1e-8);
+        assert_eq!(rep.stop.as_str(), "max_iterations");
+        assert_eq!(rep.stop.to_string(), "max_iterations");
+    }
+
+    /// Σ (x_i − ln x_i): undefined for x ≤ 0, minimum at 1.
+    fn barrier(n: usize) -> impl Objective {
+        Chain::new(
+            n,
+            0.0,
+            |_, x: f64| (x - x.ln(), 1.0 - 1.0 / x, 1.0 / (x * x)),
+            |_, _, _| (0.0, [0.0; 2], [0.0; 3]),
+        )
+    }
+
+    #[test]
+    fn non_finite_trials_are_backtracked_and_non_finite_starts_reported() {
+        let obj = barrier(3);
+        // The full Newton step from x = 5 lands at x = −15: NaN energy, so it backtracks.
+        let mut x = vec![5.0, 3.0, 0.5];
+        let rep = solve(&obj, opts(1e-12), &mut x);
+        assert!(rep.converged, "{rep:?}");
+        assert!(max_diff(&x, &[1.0; 3]) <= 1e-12);
+
+        let mut x = vec![-1.0, 1.0, 1.0];
+        let rep = solve(&obj, opts(1e-12), &mut x);
+        assert!(!rep.converged);
+        assert_eq!(rep.stop, StopReason::NonFinite);
+        assert_eq!(rep.iterations, 0);
+        assert_eq!(rep.stop.as_str(), "non_finite");
+    }
+
+    #[test]
+    fn invalid_options_and_input_are_typed_errors() {
+        let obj = rosenbrock(4);
+        let bad = |o: NewtonOptions| Newton::new(&obj, o).unwrap_err();
+        assert!(matches!(
+            bad(opts(0.0)),
+            Error::InvalidParameter {
+                name: "gradient_tol",
+                ..
+            }
+        ));
+        assert!(matches!(
+            bad(opts(f64::NAN)),
+            Error::InvalidParameter {
+                name: "gradient_tol",
+                ..
+            }
+        ));
+        assert!(matches!(
+            bad(opts(f64::INFINITY)),
+            Error::InvalidParameter { .. }
+        ));
+        assert!(matches!(
+            bad(NewtonOptions {
+                max_iterations: 0,
+                ..Default::default()
+            }),
+            Error::InvalidParameter {
+                name: "max_iterations",
+                ..
+            }
+        ));
+        assert!(matches!(
+            bad(NewtonOptions {
+                fixed: vec![4],
+                ..Default::default()
+            }),
+            Error::InvalidInput { .. }
+        ));
+        assert!(matches!(
+            bad(NewtonOptions {
+                fixed: vec![1, 1],
+                ..Default::default()
+            }),
+            Error::InvalidInput { .. }
+        ));
+        let mut newton = Newton::new(&obj, NewtonOptions::default()).unwrap();
+        let mut short = vec![0.0; 3];
+        assert!(matches!(
+            newton.minimize(&obj, &mut short),
+            Err(Error::InvalidInput { .. })
+        ));
+        let mut nan = vec![0.0, f64::NAN, 0.0, 0.0];
+        assert!(matches!(
+            newton.minimize(&obj, &mut nan),
+            Err(Error::InvalidInput { .. })
+        ));
+        // Another pattern than the solver was built for.
+        let other = rosenbrock(5);
+        let mut x = vec![0.0; 5];
+        assert!(matches!(
+            newton.minimize(&other, &mut x),
+            Err(Error::InvalidInput { .. })
+        ));
+    }
+
+    #[test]
+    fn all_dofs_fixed_is_trivially_converged() {
+        let obj = rosenbrock(3);
+        let o = NewtonOptions {
+            fixed: vec![0, 1, 2],
+            ..Default::default()
+        };
+        let mut x = vec![0.5; 3];
+        let rep = solve(&obj, o, &mut x);
+        assert!(rep.converged);
+        assert_eq!(rep.iterations, 0);
+        assert_eq!(rep.gradient_inf, 0.0);
+        assert_eq!(rep.lowest_eigenvalue, None);
+        assert_eq!(x, vec![0.5; 3]);
+    }
+
+    #[test]
+    fn large_grid_reuses_the_symbolic_factorisation() {
+        // 31³ = 29 791 unknowns, 7-point 3D Laplacian + quartic.
+        let obj = Grid::new([31, 31, 31], 1.0);
+        let n = obj.dim();
+        let mut newton = Newton::new(&obj, NewtonOptions::default()).unwrap();
+        eprintln!("grid: n = {n}, factor nnz = {}", newton.factor_nnz());
+        let mut x = vec![0.0; n];
+        let rep = newton.minimize(&obj, &mut x).unwrap();
+        eprintln!("grid: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        // Convex: every step a pure Newton step, one factorisation each, plus one for λ_min.
+        assert_eq!(rep.max_shift, 0.0);
+        assert_eq!(rep.factorizations, rep.iterations + 1);
+        assert!(rep.lowest_eigenvalue.unwrap() >= 1.0 - 1e-9);
+
+        // Continuation step: same pattern, new load, warm start, same solver.
+        let obj2 = Grid::new([31, 31, 31], 1.1);
+        let rep2 = newton.minimize(&obj2, &mut x).unwrap();
+        eprintln!("grid, continued: {rep2:?}");
+        assert!(rep2.converged, "{rep2:?}");
+        assert_eq!(rep2.factorizations, rep2.iterations + 1);
+        assert!(rep2.iterations <= rep.iterations);
+    }
+}

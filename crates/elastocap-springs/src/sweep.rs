@@ -1,0 +1,265 @@
+//! Continuation in the activity λ_m (Methods, "Numerical Methods"): λ_m decreases from 1 in
+//! steps, each relaxation warm-started from the last, with the step shrinking automatically
+//! where the solver struggles or the shape changes fast, an optional sweep back up (hysteresis),
+//! and the snap-through detected and reported.
+
+use crate::Error;
+use crate::continuum::model_surface_stress;
+use crate::fit::{EllipsoidFit, fit_ellipsoid};
+use crate::model::{Model, TermEnergies};
+use crate::solve::{Newton, NewtonOptions, SolveReport};
+
+/// Settings of a sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepOptions {
+    /// First λ_m of the grid (usually 1, the passive ball).
+    pub from: f64,
+    /// Last λ_m of the grid (inclusive when the grid lands on it).
+    pub to: f64,
+    /// Grid spacing (> 0); the grid runs from `from` towards `to`.
+    pub step: f64,
+    /// Smallest sub-step the automatic refinement may take (> 0, ≤ step).
+    pub min_step: f64,
+    /// A change of the fitted stretch λ larger than this between two solves triggers a finer
+    /// sub-step; one that persists at `min_step` is reported as a snap-through.
+    pub max_shape_jump: f64,
+    /// After reaching `to`, sweep back to `from` on the same grid (hysteresis).
+    pub back: bool,
+    /// The relaxation at each step (`gradient_tol` is the accuracy knob).
+    pub newton: NewtonOptions,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        SweepOptions {
+            from: 1.0,
+            to: 0.3,
+            step: 0.025,
+            min_step: 0.025 / 64.0,
+            max_shape_jump: 0.05,
+            back: false,
+            newton: NewtonOptions::default(),
+        }
+    }
+}
+
+impl SweepOptions {
+    /// Checks the options.
+    pub fn validate(&self) -> Result<(), Error> {
+        let bad = |name, value, allowed| {
+            Err(Error::InvalidParameter {
+                name,
+                value,
+                allowed,
+            })
+        };
+        for (name, v) in [("lambda_m.from", self.from), ("lambda_m.to", self.to)] {
+            if !(v > 0.0 && v <= 1.5) {
+                return bad(name, v, "0 < lambda_m <= 1.5");
+            }
+        }
+        if !(self.step > 0.0 && self.step.is_finite()) {
+            return bad("lambda_m.step", self.step, "a finite number > 0");
+        }
+        if (self.from - self.to).abs() / self.step > 1e6 {
+            return bad(
+                "lambda_m.step",
+                self.step,
+                "at most 10^6 steps between from and to",
+            );
+        }
+        if !(self.min_step > 0.0 && self.min_step <= self.step) {
+            return bad("min_step", self.min_step, "0 < min_step <= step");
+        }
+        if !(self.max_shape_jump > 0.0) {
+            return bad("max_shape_jump", self.max_shape_jump, "a number > 0");
+        }
+        Ok(())
+    }
+
+    /// The grid of λ_m values: from, from ∓ step, ..., up to and including `to` (within 10⁻⁹
+    /// of a step), then back when `back` is set. Each entry carries its branch.
+    pub fn grid(&self) -> Vec<(f64, Branch)> {
+        let n = ((self.from - self.to).abs() / self.step + 1e-9).floor() as usize;
+        let dir = if self.to < self.from { -1.0 } else { 1.0 };
+        let mut g: Vec<(f64, Branch)> = (0..=n)
+            .map(|k| (self.from + dir * self.step * k as f64, Branch::Forward))
+            .collect();
+        if self.back {
+            let down: Vec<f64> = g.iter().map(|p| p.0).collect();
+            g.extend(down.iter().rev().skip(1).map(|&l| (l, Branch::Back)));
+        }
+        g
+    }
+}
+
+/// Which leg of a sweep a step belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Branch {
+    /// From `from` to `to`.
+    Forward,
+    /// Back from `to` to `from`.
+    Back,
+}
+
+impl Branch {
+    /// "forward" or "back".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Branch::Forward => "forward",
+            Branch::Back => "back",
+        }
+    }
+}
+
+/// One finished step of a sweep.
+#[derive(Clone, Debug)]
+pub struct StepRecord {
+    /// Index in the grid.
+    pub index: usize,
+    /// The activity.
+    pub lambda_m: f64,
+    /// The leg of the sweep.
+    pub branch: Branch,
+    /// The last relaxation's report (`converged` false marks the step as not a result).
+    pub report: SolveReport,
+    /// Relaxations it took to get here from the previous grid point (1 without refinement).
+    pub substeps: usize,
+    /// Total Newton iterations over those relaxations.
+    pub iterations: usize,
+    /// Wall time of the step, seconds.
+    pub seconds: f64,
+    /// The ellipsoid fitted to the boundary vertices, or why it failed.
+    pub fit: Result<EllipsoidFit, String>,
+    /// Energy of each term.
+    pub energies: TermEnergies,
+    /// Σ V / Σ V⁰ − 1.
+    pub volume_change: f64,
+    /// Number of inverted cells (signed volume ≤ 0).
+    pub inverted_cells: usize,
+    /// Surface stress of the model's network at this λ_m ([`model_surface_stress`]).
+    pub gamma_stress: f64,
+    /// The shape jumped (by more than `max_shape_jump` in λ) within the smallest sub-step: a
+    /// snap-through between the previous grid point and this one.
+    pub snap_through: bool,
+}
+
+impl StepRecord {
+    /// Converged, no inverted cell: a result.
+    pub fn ok(&self) -> bool {
+        self.report.converged && self.inverted_cells == 0
+    }
+    /// The fitted stretch λ when the fit succeeded and the shape is uniaxial (or a sphere).
+    pub fn fitted_lambda(&self) -> Option<f64> {
+        self.fit.as_ref().ok().and_then(|f| f.lambda)
+    }
+}
+
+/// Boundary-vertex positions of x.
+pub fn boundary_points(model: &Model, x: &[f64]) -> Vec<[f64; 3]> {
+    model
+        .topology()
+        .boundary_vertices
+        .iter()
+        .map(|&i| [x[3 * i], x[3 * i + 1], x[3 * i + 2]])
+        .collect()
+}
+
+fn shape_lambda(model: &Model, x: &[f64]) -> Option<f64> {
+    let f = fit_ellipsoid(&boundary_points(model, x)).ok()?;
+    // Use the odd axis when uniaxial, else the largest deviation from the mean: a scalar that
+    // moves when the shape does.
+    let r = (f.semi_axes[0] * f.semi_axes[1] * f.semi_axes[2]).cbrt();
+    Some(f.lambda.unwrap_or_else(|| {
+        if f.semi_axes[2] - f.semi_axes[1] > f.semi_axes[1] - f.semi_axes[0] {
+            f.semi_axes[2] / r
+        } else {
+            f.semi_axes[0] / r
+        }
+    }))
+}
+
+/// Runs the sweep from the state x (overwritten with the last state). `on_step` sees every
+/// finished step with its positions, as it finishes (to write it at once); an error from it
+/// stops the sweep. The model's λ_m is left at the last step's.
+pub fn sweep(
+    model: &mut Model,
+    x: &mut [f64],
+    opts: &SweepOptions,
+    mut on_step: impl FnMut(&StepRecord, &[f64]) -> Result<(), Error>,
+) -> Result<Vec<StepRecord>, Error> {
+    opts.validate()?;
+    let grid = opts.grid();
+    let mut nopts = opts.newton.clone();
+    if nopts.fixed.is_empty() {
+        nopts.fixed = model.gauge_dofs(x)?;
+    }
+    model.set_lambda_m(grid[0].0)?;
+    let mut newton = Newton::new(model, nopts)?;
+    let mut records = Vec::with_capacity(grid.len());
+    let mut lam = grid[0].0;
+    let mut shape = shape_lambda(model, x);
+    for (index, &(target, branch)) in grid.iter().enumerate() {
+        let t0 = std::time::Instant::now();
+        let mut substeps = 0;
+        let mut iterations = 0;
+        let mut snap = false;
+        let mut h = target - lam;
+        let mut report;
+        loop {
+            let next = if (target - lam).abs() <= h.abs() * (1.0 + 1e-12) {
+                target
+            } else {
+                lam + h
+            };
+            model.set_lambda_m(next)?;
+            let mut trial = x.to_vec();
+            report = newton.minimize(model, &mut trial)?;
+            substeps += 1;
+            iterations += report.iterations;
+            let s_new = shape_lambda(model, &trial);
+            let jump = match (shape, s_new) {
+                (Some(a), Some(b)) => (a - b).abs() > opts.max_shape_jump,
+                _ => false,
+            };
+            let can_refine = h.abs() / 2.0 >= opts.min_step * (1.0 - 1e-12);
+            if (!report.converged || jump) && can_refine && next != lam {
+                h /= 2.0;
+                continue;
+            }
+            if jump {
+                snap = true;
+            }
+            x.copy_from_slice(&trial);
+            lam = next;
+            shape = s_new;
+            if lam == target {
+                break;
+            }
+            // Grow back towards the full step after a successful sub-step.
+            h = (2.0 * h).clamp(-(target - lam).abs(), (target - lam).abs());
+            if h == 0.0 {
+                break;
+            }
+        }
+        let fit = fit_ellipsoid(&boundary_points(model, x)).map_err(|e| e.to_string());
+        let rec = StepRecord {
+            index,
+            lambda_m: target,
+            branch,
+            report,
+            substeps,
+            iterations,
+            seconds: t0.elapsed().as_secs_f64(),
+            fit,
+            energies: model.term_energies(x)?,
+            volume_change: model.volume_change(x)?,
+            inverted_cells: model.inverted_cells(x)?.len(),
+            gamma_stress: model_surface_stress(model),
+            snap_through: snap,
+        };
+        on_step(&rec, x)?;
+        records.push(rec);
+    }
+    Ok(records)
+}

@@ -1,0 +1,1 @@
+//! Stiff and extreme cases (filled in with the solver).

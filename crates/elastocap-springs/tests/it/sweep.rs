@@ -1,0 +1,1 @@
+//! The continuation (filled in with the solver).
