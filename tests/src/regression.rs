@@ -9,6 +9,7 @@ mod dispersion;
 mod mesh;
 mod shape;
 mod special;
+mod springs;
 
 /// A function computing one regression quantity; `Err` carries why it could not.
 pub type CheckFn = fn() -> Result<f64, String>;
@@ -21,6 +22,7 @@ pub fn checks() -> BTreeMap<&'static str, CheckFn> {
         .chain(dispersion::checks())
         .chain(shape::checks())
         .chain(mesh::checks())
+        .chain(springs::checks())
     {
         if all.insert(id, f).is_some() {
             panic!("regression id {id} is defined twice");

@@ -176,7 +176,7 @@ pub fn fit_ellipsoid(points: &[[f64; 3]]) -> Result<EllipsoidFit, Error> {
     let svd = design.svd(true, true);
     let s_max = svd.singular_values.max();
     let s_min = svd.singular_values.min();
-    if !(s_min > RANK_TOL * s_max) {
+    if s_min <= RANK_TOL * s_max {
         return Err(Error::Fit {
             what: format!(
                 "points do not determine a quadric (coplanar or otherwise degenerate): \

@@ -14,6 +14,8 @@ pub mod continuum;
 mod error;
 pub mod fit;
 mod hessian;
+pub mod kappa_fit;
+pub mod measure;
 mod model;
 pub mod solve;
 pub mod sweep;

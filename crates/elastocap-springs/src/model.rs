@@ -402,7 +402,7 @@ impl Model {
         let len = |e: [usize; 2]| norm(sub(mesh.vertices[e[1]], mesh.vertices[e[0]]));
         let edge_mean = topology.edges.iter().map(|&e| len(e)).sum::<f64>()
             / topology.edges.len().max(1) as f64;
-        if !(edge_mean > 0.0) {
+        if edge_mean.is_nan() || edge_mean <= 0.0 {
             return Err(Error::InvalidInput {
                 what: "the mesh has no edges of positive length".into(),
             });

@@ -18,11 +18,19 @@ pub struct SweepOptions {
     pub to: f64,
     /// Grid spacing (> 0); the grid runs from `from` towards `to`.
     pub step: f64,
-    /// Smallest sub-step the automatic refinement may take (> 0, ≤ step).
+    /// Smallest sub-step the automatic refinement may take when a relaxation does not converge
+    /// (> 0, ≤ step).
     pub min_step: f64,
     /// A change of the fitted stretch λ larger than this between two solves triggers a finer
-    /// sub-step; one that persists at `min_step` is reported as a snap-through.
+    /// sub-step, down to `step / 2^jump_refinements`; a jump that persists there is a
+    /// snap-through (a fold of the branch: no finer step removes it, so refining further only
+    /// repeats the expensive relaxation onto the new branch).
     pub max_shape_jump: f64,
+    /// How many times a step is halved to localise a shape jump (0 disables).
+    pub jump_refinements: u32,
+    /// End the sweep at the first snap-through (to locate a fold without following the new
+    /// branch).
+    pub stop_after_snap: bool,
     /// After reaching `to`, sweep back to `from` on the same grid (hysteresis).
     pub back: bool,
     /// The relaxation at each step (`gradient_tol` is the accuracy knob).
@@ -35,8 +43,10 @@ impl Default for SweepOptions {
             from: 1.0,
             to: 0.3,
             step: 0.025,
-            min_step: 0.025 / 64.0,
+            min_step: 0.025 / 16.0,
             max_shape_jump: 0.05,
+            jump_refinements: 3,
+            stop_after_snap: false,
             back: false,
             newton: NewtonOptions::default(),
         }
@@ -71,7 +81,14 @@ impl SweepOptions {
         if !(self.min_step > 0.0 && self.min_step <= self.step) {
             return bad("min_step", self.min_step, "0 < min_step <= step");
         }
-        if !(self.max_shape_jump > 0.0) {
+        if self.jump_refinements > 20 {
+            return bad(
+                "jump_refinements",
+                f64::from(self.jump_refinements),
+                "0 <= jump_refinements <= 20",
+            );
+        }
+        if self.max_shape_jump.is_nan() || self.max_shape_jump <= 0.0 {
             return bad("max_shape_jump", self.max_shape_jump, "a number > 0");
         }
         Ok(())
@@ -127,6 +144,9 @@ pub struct StepRecord {
     pub substeps: usize,
     /// Total Newton iterations over those relaxations.
     pub iterations: usize,
+    /// When a snap-through happened in this step: the last λ_m still on the old branch and
+    /// the first on the new one (the fold lies between).
+    pub fold: Option<(f64, f64)>,
     /// Wall time of the step, seconds.
     pub seconds: f64,
     /// The ellipsoid fitted to the boundary vertices, or why it failed.
@@ -204,7 +224,9 @@ pub fn sweep(
         let mut substeps = 0;
         let mut iterations = 0;
         let mut snap = false;
+        let mut fold = None;
         let mut h = target - lam;
+        let jump_floor = opts.step / f64::from(2u32.pow(opts.jump_refinements.min(20)));
         let mut report;
         loop {
             let next = if (target - lam).abs() <= h.abs() * (1.0 + 1e-12) {
@@ -222,13 +244,16 @@ pub fn sweep(
                 (Some(a), Some(b)) => (a - b).abs() > opts.max_shape_jump,
                 _ => false,
             };
-            let can_refine = h.abs() / 2.0 >= opts.min_step * (1.0 - 1e-12);
-            if (!report.converged || jump) && can_refine && next != lam {
+            let half = h.abs() / 2.0;
+            let refine = (!report.converged && half >= opts.min_step * (1.0 - 1e-12))
+                || (jump && half >= jump_floor * (1.0 - 1e-12));
+            if refine && next != lam {
                 h /= 2.0;
                 continue;
             }
             if jump {
                 snap = true;
+                fold = Some((lam, next));
             }
             x.copy_from_slice(&trial);
             lam = next;
@@ -250,6 +275,7 @@ pub fn sweep(
             report,
             substeps,
             iterations,
+            fold,
             seconds: t0.elapsed().as_secs_f64(),
             fit,
             energies: model.term_energies(x)?,
@@ -259,7 +285,11 @@ pub fn sweep(
             snap_through: snap,
         };
         on_step(&rec, x)?;
+        let stop = rec.snap_through && opts.stop_after_snap;
         records.push(rec);
+        if stop {
+            break;
+        }
     }
     Ok(records)
 }

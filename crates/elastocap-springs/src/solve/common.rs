@@ -67,7 +67,8 @@ pub struct SolveReport {
     pub final_shift: f64,
     /// Estimate of the smallest eigenvalue of the reduced Hessian (free dofs only) at the final
     /// point, when requested (Newton only); negative means the final point is not a local
-    /// minimum of the reduced problem. See `NewtonOptions::lowest_eigenvalue`.
+    /// minimum of the reduced problem. See
+    /// [`NewtonOptions::lowest_eigenvalue`](crate::solve::NewtonOptions::lowest_eigenvalue).
     pub lowest_eigenvalue: Option<f64>,
     /// Wall-clock time of the call, in seconds.
     pub seconds: f64,

@@ -310,7 +310,7 @@ pub(super) fn lbfgs_impl(
             }
             d.iter_mut().for_each(|di| *di = -*di);
             let mut slope = dot(&g, &d);
-            if !(slope < 0.0) || !all_finite(&d) {
+            if slope.is_nan() || slope >= 0.0 || !all_finite(&d) {
                 s_hist.clear();
                 y_hist.clear();
                 rho.clear();
@@ -390,7 +390,133 @@ pub(super) fn lbfgs_impl(
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_objectives::{Chain, max_diff, no_site, rosenbrock};
     use super::*;
 
-    // tests appended below
+    fn opts(tol: f64) -> LbfgsOptions {
+        LbfgsOptions {
+            gradient_tol: tol,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn chained_rosenbrock_to_1e_minus_6() {
+        let n = 30;
+        let obj = rosenbrock(n);
+        let mut x = vec![0.0; n];
+        let rep = lbfgs(&obj, &mut x, &opts(1e-6)).unwrap();
+        eprintln!("lbfgs rosenbrock: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert!(rep.gradient_inf <= 1e-6);
+        assert_eq!(rep.factorizations, 0);
+        assert_eq!(rep.lowest_eigenvalue, None);
+        assert!(max_diff(&x, &vec![1.0; n]) <= 1e-5, "{x:?}");
+    }
+
+    #[test]
+    fn springs_with_one_fixed_dof() {
+        let n = 20;
+        let obj = Chain::new(n, 0.0, no_site, |_, a: f64, b: f64| {
+            let e = b - a - 0.7;
+            let g = e + e * e * e;
+            let h = 1.0 + 3.0 * e * e;
+            (0.5 * e * e + 0.25 * e.powi(4), [-g, g], [h, -h, h])
+        });
+        let x0: Vec<f64> = (0..n).map(|i| 0.2 + 0.6 * i as f64).collect();
+        let mut x = x0.clone();
+        let o = LbfgsOptions {
+            fixed: vec![0],
+            ..opts(1e-9)
+        };
+        let rep = lbfgs(&obj, &mut x, &o).unwrap();
+        eprintln!("lbfgs springs: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert_eq!(x[0], x0[0]);
+        let exact: Vec<f64> = (0..n).map(|i| x0[0] + 0.7 * i as f64).collect();
+        assert!(max_diff(&x, &exact) <= 1e-7);
+    }
+
+    #[test]
+    fn roundoff_regime_needs_the_gradient_norm_test() {
+        // F = 20 + Σ 5e3 e², started 1e-10 off the minimum: F == 20 exactly along the line.
+        let n = 5;
+        let obj = Chain::new(
+            n,
+            20.0,
+            |_, x: f64| {
+                let e = x - 1.0;
+                (5e3 * e * e, 1e4 * e, 1e4)
+            },
+            |_, _, _| (0.0, [0.0; 2], [0.0; 3]),
+        );
+        let x0: Vec<f64> = (0..n).map(|i| 1.0 + 1e-10 * (1.0 + i as f64)).collect();
+        let mut x = x0.clone();
+        let rep = lbfgs_impl(&obj, &mut x, &opts(1e-8), false).unwrap();
+        eprintln!("lbfgs armijo only: {rep:?}");
+        assert_eq!(rep.stop, StopReason::LineSearchFailed);
+        assert!(!rep.converged);
+        assert_eq!(rep.stop.as_str(), "line_search_failed");
+        let mut x = x0.clone();
+        let rep = lbfgs(&obj, &mut x, &opts(1e-8)).unwrap();
+        eprintln!("lbfgs full: {rep:?}");
+        assert!(rep.converged, "{rep:?}");
+        assert!(max_diff(&x, &vec![1.0; n]) <= 1e-12);
+    }
+
+    #[test]
+    fn max_iterations_and_invalid_input() {
+        let obj = rosenbrock(6);
+        let mut x = vec![-1.2; 6];
+        let o = LbfgsOptions {
+            max_iterations: 3,
+            ..Default::default()
+        };
+        let rep = lbfgs(&obj, &mut x, &o).unwrap();
+        assert!(!rep.converged);
+        assert_eq!(rep.stop, StopReason::MaxIterations);
+        assert_eq!(rep.iterations, 3);
+
+        let mut x = vec![0.0; 6];
+        let err = |o: LbfgsOptions, x: &mut [f64]| lbfgs(&obj, x, &o).unwrap_err();
+        assert!(matches!(
+            err(opts(0.0), &mut x),
+            Error::InvalidParameter {
+                name: "gradient_tol",
+                ..
+            }
+        ));
+        assert!(matches!(
+            err(opts(f64::NAN), &mut x),
+            Error::InvalidParameter { .. }
+        ));
+        assert!(matches!(
+            err(
+                LbfgsOptions {
+                    memory: 0,
+                    ..Default::default()
+                },
+                &mut x
+            ),
+            Error::InvalidParameter { name: "memory", .. }
+        ));
+        assert!(matches!(
+            err(
+                LbfgsOptions {
+                    fixed: vec![6],
+                    ..Default::default()
+                },
+                &mut x
+            ),
+            Error::InvalidInput { .. }
+        ));
+        assert!(matches!(
+            err(opts(1e-8), &mut [0.0; 5]),
+            Error::InvalidInput { .. }
+        ));
+        assert!(matches!(
+            err(opts(1e-8), &mut [0.0, 0.0, f64::INFINITY, 0.0, 0.0, 0.0]),
+            Error::InvalidInput { .. }
+        ));
+    }
 }

@@ -11,9 +11,10 @@
 //!   Hessian's symbolic Cholesky analysis (faer, AMD ordering) is done once in [`Newton::new`]
 //!   and reused by every numeric factorisation. Indefinite Hessians — near folds of the
 //!   continuation, where the Hessian becomes singular — are handled by factorising H + τI with
-//!   the smallest τ of 0, τ_min·10ᵏ that succeeds (τ_min = 10⁻⁸ max|H_ii|; each iteration starts
-//!   from a tenth of the previous τ, Levenberg–Marquardt style; Nocedal & Wright, "Cholesky
-//!   with added multiple of the identity"), so every direction is a descent direction. The
+//!   a shift τ ≥ 0 raised tenfold until the sparse Cholesky succeeds (τ = 0 first; the first
+//!   non-zero τ is at least 10⁻⁸ max|H_ii| and above −min H_ii; each iteration starts from a
+//!   tenth of the previous τ, Levenberg–Marquardt style; Nocedal & Wright, "Cholesky with
+//!   added multiple of the identity"), so every direction is a descent direction. The
 //!   report can carry an estimate of the lowest eigenvalue of the reduced Hessian at the
 //!   solution, the stability test of the continuation.
 //! * [`lbfgs`] — limited-memory BFGS with a strong-Wolfe line search, for meshes too large to
@@ -34,6 +35,45 @@
 //!
 //! Not converging is never an error: the [`SolveReport`] says `converged: false` and why.
 //! Errors are for invalid options or input and for genuine linear-algebra failures.
+//!
+//! # Example
+//!
+//! ```
+//! use elastocap_springs::solve::{Newton, NewtonOptions};
+//! use elastocap_springs::{Objective, SparsePattern};
+//!
+//! /// Two unit springs 0–1–2 of rest length 1 on a line: translation invariant.
+//! struct Springs(SparsePattern);
+//! impl Objective for Springs {
+//!     fn dim(&self) -> usize { 3 }
+//!     fn energy(&self, x: &[f64]) -> f64 {
+//!         0.5 * ((x[1] - x[0] - 1.0).powi(2) + (x[2] - x[1] - 1.0).powi(2))
+//!     }
+//!     fn gradient(&self, x: &[f64], g: &mut [f64]) -> f64 {
+//!         let (a, b) = (x[1] - x[0] - 1.0, x[2] - x[1] - 1.0);
+//!         g.copy_from_slice(&[-a, a - b, b]);
+//!         self.energy(x)
+//!     }
+//!     fn hessian_pattern(&self) -> &SparsePattern { &self.0 }
+//!     fn hessian_values(&self, _x: &[f64], v: &mut [f64]) {
+//!         // lower triangle, column by column: (0,0) (1,0) (1,1) (2,1) (2,2)
+//!         v.copy_from_slice(&[1.0, -1.0, 2.0, -1.0, 1.0]);
+//!     }
+//! }
+//!
+//! let obj = Springs(SparsePattern::from_entries(3, [(1, 0), (2, 1)]));
+//! // Fix dof 0: gauge fixing of the translation.
+//! let opts = NewtonOptions { fixed: vec![0], ..Default::default() };
+//! let mut newton = Newton::new(&obj, opts)?;
+//! let mut x = vec![0.0, 0.5, 3.0];
+//! let report = newton.minimize(&obj, &mut x)?;
+//! assert!(report.converged);
+//! assert!((x[2] - 2.0).abs() < 1e-12);
+//! // Reduced Hessian [[2, -1], [-1, 1]]: λ_min = (3 - √5) / 2.
+//! let lam = report.lowest_eigenvalue.unwrap();
+//! assert!((lam - (3.0 - 5f64.sqrt()) / 2.0).abs() < 1e-12);
+//! # Ok::<(), elastocap_springs::Error>(())
+//! ```
 
 mod common;
 mod lbfgs;

@@ -217,8 +217,8 @@ struct ShiftScale {
 /// # The lowest eigenvalue
 ///
 /// With [`NewtonOptions::lowest_eigenvalue`], the Hessian is re-evaluated at the final point and
-/// factorised as H + τI with the smallest τ ≥ 0 that succeeds (τ = 0 whenever H is numerically
-/// positive definite). Thirty (at most) Lanczos steps on (H + τI)⁻¹ — Krylov-accelerated inverse
+/// factorised as H + τI: τ = 0 whenever H is numerically positive definite, otherwise the first
+/// shift that succeeds, starting from the last Newton step's shift and growing tenfold. Thirty (at most) Lanczos steps on (H + τI)⁻¹ — Krylov-accelerated inverse
 /// iteration — give a Ritz vector y for the eigenvalue of H nearest −τ, i.e. the lowest one, and
 /// the report holds its Rayleigh quotient yᵀHy / yᵀy with the un-shifted H. When τ = 0 this
 /// converges to λ_min (to ~1e-12 relative for a separated eigenvalue). When the final Hessian is
@@ -349,10 +349,15 @@ impl Newton {
     /// Minimises `obj` from `x` (overwritten with the last accepted iterate; fixed dofs are
     /// never changed).
     ///
-    /// Each iteration evaluates the Hessian, factorises H + τI on the free dofs with the
-    /// smallest shift τ ≥ 0 of the sequence 0, τ_min·10ᵏ that gives a positive-definite
-    /// factor (starting from a tenth of the previous iteration's τ), solves for the Newton
-    /// direction and backtracks along it with a round-off-aware acceptance test (module docs).
+    /// Each iteration evaluates the Hessian and factorises H + τI on the free dofs. The shift
+    /// starts at a tenth of the previous iteration's τ (at 0 if that is below
+    /// τ_min = 1e-8 max|H_ii|); after a non-positive pivot it jumps to τ_first (τ_min if the
+    /// diagonal is positive, else 1e-3 max|H_ii| − min H_ii, as no shift ≤ −min H_ii can
+    /// succeed) and then grows tenfold until the factorisation succeeds. The Newton direction
+    /// is then searched by backtracking with the round-off-aware acceptance of the
+    /// [module docs](super); if no step is accepted, the direction is recomputed with a 100×
+    /// larger shift (at least 1e-4 max|H_ii|), up to three times, before stopping with
+    /// [`StopReason::LineSearchFailed`].
     ///
     /// `obj` must have the dimension and Hessian pattern the solver was built with. Errors only
     /// for invalid input (wrong length, non-finite `x`, another pattern) or when no shift up to
@@ -415,7 +420,7 @@ impl Newton {
                 };
                 let mut accepted = None;
                 for _ in 0..=LINE_SEARCH_RETRIES {
-                    let tau = self.factorize_shifted(tau_try, sc, &mut rep.factorizations)?;
+                    let tau = self.factorize_shifted(tau_try, sc, 0.0, &mut rep.factorizations)?;
                     let Some(factor) = self.factor.as_mut() else {
                         // No free dofs: ginf = 0 and we stopped above.
                         break;
@@ -426,7 +431,7 @@ impl Newton {
                     factor.solve(&mut self.d);
                     let gd = dot(&self.g, &self.d);
                     tau_try = (tau * 100.0).max(1e-4 * sc.scale);
-                    if !all_finite(&self.d) || !(gd < 0.0) {
+                    if !all_finite(&self.d) || gd.is_nan() || gd >= 0.0 {
                         continue;
                     }
                     // dᵀ(H + τI)d = −gᵀd, so the model curvature dᵀHd comes for free.
@@ -452,7 +457,8 @@ impl Newton {
         rep.energy = f;
         rep.gradient_inf = ginf;
         if self.opts.lowest_eigenvalue && stop != StopReason::NonFinite {
-            rep.lowest_eigenvalue = self.lowest_eigenvalue(obj, x, &mut rep.factorizations);
+            rep.lowest_eigenvalue =
+                self.lowest_eigenvalue(obj, x, tau_prev, &mut rep.factorizations);
         }
         rep.seconds = t0.elapsed().as_secs_f64();
         Ok(rep)
@@ -490,10 +496,14 @@ impl Newton {
 
     /// Factorises H + τI (H = `h_red`) for τ = `tau_start` and, on failure, larger shifts;
     /// returns the τ that succeeded. Shifts that cannot succeed (τ ≤ −min H_ii) are skipped.
+    ///
+    /// After a failure at τ = 0 the next shift is max(τ_first, `hint`) (`hint` = a shift known
+    /// to have worked nearby, or 0), then it grows by [`SHIFT_GROWTH`].
     fn factorize_shifted(
         &mut self,
         tau_start: f64,
         sc: ShiftScale,
+        hint: f64,
         count: &mut usize,
     ) -> Result<f64, Error> {
         let Some(factor) = self.factor.as_mut() else {
@@ -512,7 +522,11 @@ impl Newton {
             if factor.factorize(&self.reduced.pattern, &self.h_fac) {
                 return Ok(tau);
             }
-            tau = (tau * SHIFT_GROWTH).max(sc.tau_first);
+            tau = if tau == 0.0 {
+                sc.tau_first.max(hint)
+            } else {
+                (tau * SHIFT_GROWTH).max(sc.tau_first)
+            };
         }
         Err(Error::LinearAlgebra {
             what: format!(
@@ -584,6 +598,7 @@ impl Newton {
         &mut self,
         obj: &impl Objective,
         x: &[f64],
+        hint: f64,
         count: &mut usize,
     ) -> Option<f64> {
         let n = self.free.len();
@@ -591,7 +606,7 @@ impl Newton {
             return None;
         }
         let sc = self.shift_scale();
-        self.factorize_shifted(0.0, sc, count).ok()?;
+        self.factorize_shifted(0.0, sc, hint, count).ok()?;
         let factor = self.factor.as_mut()?;
         let m = LANCZOS_STEPS.min(n);
         // Deterministic, structure-free start vector (splitmix64 hash of the index).
@@ -605,7 +620,7 @@ impl Newton {
             })
             .collect();
         let nv = norm2(&v0);
-        if !(nv > 0.0) {
+        if nv.is_nan() || nv <= 0.0 {
             return None;
         }
         v0.iter_mut().for_each(|a| *a /= nv);
@@ -634,7 +649,8 @@ impl Newton {
             let theta = r.theta;
             let resid = b * r.s.last().copied().unwrap_or(0.0).abs();
             ritz = Some(r);
-            if !(b > 1e-14 * theta.abs()) || resid <= 1e-13 * theta.abs() || j + 1 == m {
+            let breakdown = b.is_nan() || b <= 1e-14 * theta.abs();
+            if breakdown || resid <= 1e-13 * theta.abs() || j + 1 == m {
                 break;
             }
             w.iter_mut().for_each(|wi| *wi /= b);
@@ -647,7 +663,7 @@ impl Newton {
             y.iter_mut().zip(v).for_each(|(yi, vi)| *yi += s * vi);
         }
         let yy = dot(&y, &y);
-        if !(yy > 0.0) {
+        if yy.is_nan() || yy <= 0.0 {
             return None;
         }
         let mut hy = vec![0.0; n];
@@ -824,8 +840,9 @@ mod tests {
         let rep = solve(&obj, opts(1e-10), &mut x);
         eprintln!("double well: {rep:?}");
         assert!(rep.converged, "{rep:?}");
-        assert!(rep.max_shift > 0.0);
-        assert_eq!(rep.final_shift, 0.0);
+        assert!(rep.max_shift > 1.0);
+        // The shift decays by 10× per iteration once the Hessian is positive definite.
+        assert!(rep.final_shift < 1e-6);
         for &xi in &x {
             assert!((xi.abs() - 1.0).abs() <= 1e-8, "{xi}");
         }
@@ -1090,6 +1107,12 @@ mod tests {
             newton.minimize(&other, &mut x),
             Err(Error::InvalidInput { .. })
         ));
+    }
+
+    #[test]
+    fn solver_can_move_between_threads() {
+        fn send<T: Send>() {}
+        send::<Newton>();
     }
 
     #[test]

@@ -123,7 +123,6 @@ pub fn tridiagonal_quadratic(n: usize, sigma: f64) -> impl Objective {
 /// A 3D grid (nx × ny × nz) with F = ½ Σ_edges (x_i − x_j)² + Σ_i (½ x_i² + ¼ x_i⁴ − b_i x_i),
 /// b_i = scale (1 + (i mod 7) / 7): strictly convex, Hessian ≥ I.
 pub struct Grid {
-    pub dims: [usize; 3],
     pub scale: f64,
     edges: Vec<(usize, usize)>,
     pattern: SparsePattern,
@@ -151,7 +150,6 @@ impl Grid {
         }
         let pattern = SparsePattern::from_entries(nx * ny * nz, edges.iter().copied());
         Grid {
-            dims,
             scale,
             edges,
             pattern,

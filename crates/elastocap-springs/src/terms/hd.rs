@@ -108,6 +108,7 @@ impl<const N: usize> Mul<f64> for Hd<N> {
 }
 impl<const N: usize> Div for Hd<N> {
     type Output = Self;
+    #[allow(clippy::suspicious_arithmetic_impl)] // a / b = a · (1/b), the reciprocal's chain rule
     fn div(self, o: Self) -> Self {
         self * o.recip()
     }

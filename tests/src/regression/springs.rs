@@ -1,0 +1,89 @@
+//! Regression checks of the spring-mesh model (`springs.*`): the paper's estimate of κ̃_R, the
+//! measured μ of the meshed ball and the κ̃_R fitted to the α_m = 0.4 sweep by the critical
+//! point (Methods, "Numerical Methods").
+
+use super::CheckFn;
+use elastocap_mesh::{Solid, ball, edge_for_vertices};
+use elastocap_springs::continuum::{dimensional_mu, paper_gamma, paper_kappa};
+use elastocap_springs::kappa_fit::kappa_r_from_fold;
+use elastocap_springs::measure::measure_moduli;
+use elastocap_springs::sweep::{SweepOptions, sweep};
+use elastocap_springs::{Conventions, Material, Model, SpringConstant};
+
+/// The paper's mesh: ≈ 660 vertices (gmsh at size 0.2), matched by vertex count.
+const VERTICES: usize = 661;
+/// Mesh seed of the regression runs.
+const SEED: u64 = 1;
+/// The paper's nominal mesh spacing, used in Eq. lambdamtogamma.
+const A: f64 = 0.2;
+/// The paper's measured μ of the meshed ball, used to place its data on the |γ̃_R| axis.
+pub const PAPER_MU: f64 = 4.0;
+
+/// The conventions of the regression runs: k ∝ r₀², the reading under which the ball
+/// destabilises at all (docs/springs.md).
+pub fn conventions() -> Conventions {
+    Conventions {
+        spring_constant: SpringConstant::RestLengthSquared,
+        ..Default::default()
+    }
+}
+
+fn paper_ball() -> Result<elastocap_mesh::TetMesh, String> {
+    let edge =
+        edge_for_vertices(&Solid::Ball { radius: 1.0 }, VERTICES).map_err(|e| e.to_string())?;
+    ball(1.0, edge, SEED).map_err(|e| e.to_string())
+}
+
+/// λ_m at the first snap-through of the α_m = 0.4 sweep (midpoint of the bracket).
+pub fn fold_lambda_m() -> Result<f64, String> {
+    let mesh = paper_ball()?;
+    let mut model =
+        Model::new(&mesh, Material::paper(0.4), conventions(), 1.0).map_err(|e| e.to_string())?;
+    let mut x = model.rest_positions().to_vec();
+    let opts = SweepOptions {
+        to: 0.35,
+        stop_after_snap: true,
+        ..Default::default()
+    };
+    let recs = sweep(&mut model, &mut x, &opts, |_, _| Ok(())).map_err(|e| e.to_string())?;
+    if let Some(bad) = recs.iter().find(|r| !r.report.converged) {
+        return Err(format!(
+            "step at lambda_m = {} did not converge",
+            bad.lambda_m
+        ));
+    }
+    recs.iter()
+        .find_map(|r| r.fold)
+        .map(|(a, b)| 0.5 * (a + b))
+        .ok_or_else(|| "no snap-through down to lambda_m = 0.35".to_string())
+}
+
+pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
+    vec![
+        ("springs.kappa_r_estimate", || {
+            // κ̃_R = κ/(μR³) with κ by Eq. kappamtokappa and μ ~ k_m/a³ (Eq. DimensionalAnalysis).
+            Ok(paper_kappa(2.5) / dimensional_mu(0.013, A))
+        }),
+        ("springs.mu_measured", || {
+            let m = measure_moduli(
+                &paper_ball()?,
+                Material::paper(0.0),
+                conventions(),
+                0.01,
+                1e-10,
+            )
+            .map_err(|e| e.to_string())?;
+            if m.runs.iter().any(|r| !r.converged) {
+                return Err("a calibration relaxation did not converge".into());
+            }
+            Ok(m.mu_spheroid)
+        }),
+        ("springs.fitted_kappa_r", || {
+            let lm = fold_lambda_m()?;
+            let gamma_r = -paper_gamma(0.013, A, lm) / PAPER_MU;
+            kappa_r_from_fold(gamma_r)
+                .map(|f| f.kappa_r)
+                .map_err(|e| e.to_string())
+        }),
+    ]
+}
