@@ -159,8 +159,10 @@ pub struct StepRecord {
     pub inverted_cells: usize,
     /// Surface stress of the model's network at this λ_m ([`model_surface_stress`]).
     pub gamma_stress: f64,
-    /// The shape jumped (by more than `max_shape_jump` in λ) within the smallest sub-step: a
-    /// snap-through between the previous grid point and this one.
+    /// The shape jumped (by more than `max_shape_jump` in λ) within the smallest sub-step, by
+    /// at least 0.6 of the jump over twice that step (a fold's jump does not shrink with the
+    /// step; a fast continuous change does): a snap-through between the previous grid point and
+    /// this one.
     pub snap_through: bool,
 }
 
@@ -218,7 +220,8 @@ pub fn sweep(
     let mut newton = Newton::new(model, nopts)?;
     let mut records = Vec::with_capacity(grid.len());
     let mut lam = grid[0].0;
-    let mut shape = shape_lambda(model, x);
+    // No reference shape before the first relaxation: the rest mesh is not a relaxed state.
+    let mut shape: Option<f64> = None;
     for (index, &(target, branch)) in grid.iter().enumerate() {
         let t0 = std::time::Instant::now();
         let mut substeps = 0;
@@ -226,6 +229,9 @@ pub fn sweep(
         let mut snap = false;
         let mut fold = None;
         let mut h = target - lam;
+        // Size of the last jump that was refined away: a fold's jump does not shrink with the
+        // step, a fast but continuous change does (roughly in proportion).
+        let mut refined_jump: Option<f64> = None;
         let jump_floor = opts.step / f64::from(2u32.pow(opts.jump_refinements.min(20)));
         let mut report;
         loop {
@@ -240,18 +246,22 @@ pub fn sweep(
             substeps += 1;
             iterations += report.iterations;
             let s_new = shape_lambda(model, &trial);
-            let jump = match (shape, s_new) {
-                (Some(a), Some(b)) => (a - b).abs() > opts.max_shape_jump,
-                _ => false,
+            let jump_size = match (shape, s_new) {
+                (Some(a), Some(b)) => (a - b).abs(),
+                _ => 0.0,
             };
+            let jump = jump_size > opts.max_shape_jump;
             let half = h.abs() / 2.0;
             let refine = (!report.converged && half >= opts.min_step * (1.0 - 1e-12))
                 || (jump && half >= jump_floor * (1.0 - 1e-12));
             if refine && next != lam {
+                if jump {
+                    refined_jump = Some(jump_size);
+                }
                 h /= 2.0;
                 continue;
             }
-            if jump {
+            if jump && refined_jump.is_none_or(|j| jump_size > 0.6 * j) {
                 snap = true;
                 fold = Some((lam, next));
             }
