@@ -118,13 +118,61 @@ fn compact(vertices: Vec<[f64; 3]>, tets: Vec<[usize; 4]>) -> (Vec<[f64; 3]>, Ve
     (out, tets)
 }
 
+/// Checks extra data arrays of [`TetMesh::write_vtu_with`]: `len` values each, and names that
+/// are safe in an XML attribute, distinct, and not one of `builtin`.
+fn check_data(
+    what: &'static str,
+    arrays: &[(&str, &[f64])],
+    len: usize,
+    allowed_len: &'static str,
+    builtin: &[&str],
+) -> Result<(), Error> {
+    for (k, (name, values)) in arrays.iter().enumerate() {
+        if values.len() != len {
+            return Err(Error::InvalidParameter {
+                name: what,
+                value: values.len() as f64,
+                allowed: allowed_len,
+            });
+        }
+        let safe = !name.is_empty()
+            && name
+                .bytes()
+                .all(|b| b.is_ascii_alphanumeric() || b"_-.".contains(&b));
+        let repeated = arrays[..k].iter().any(|(n, _)| n == name);
+        if !safe || repeated || builtin.contains(name) {
+            return Err(Error::InvalidParameter {
+                name: what,
+                value: k as f64,
+                allowed: "array names of ASCII letters, digits, '_', '-' and '.', each used once \
+                          and none of the built-in boundary, surface, radius_ratio",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Appends one `Float64` DataArray per `(name, values)`.
+fn push_arrays(s: &mut String, arrays: &[(&str, &[f64])]) {
+    for (name, values) in arrays {
+        let _ = writeln!(
+            s,
+            "        <DataArray type=\"Float64\" Name=\"{name}\" format=\"ascii\">"
+        );
+        for v in *values {
+            let _ = writeln!(s, "{v}");
+        }
+        s.push_str("        </DataArray>\n");
+    }
+}
+
 impl TetMesh {
     /// Writes the mesh as a VTK XML unstructured grid (ASCII `.vtu`, readable by ParaView and
     /// meshio), with cell data `surface` (1 when the cell has a boundary face) and
     /// `radius_ratio` (3r_in/R_circ), and point data `boundary` (1 on the surface).
     ///
     /// Coordinates are written in Rust's shortest round-trip form, so reading gives the same
-    /// numbers back.
+    /// numbers back. [`TetMesh::write_vtu_with`] writes extra arrays beside these.
     ///
     /// ```
     /// let m = elastocap_mesh::ball(1.0, 0.5, 1).unwrap();
@@ -133,14 +181,69 @@ impl TetMesh {
     /// assert_eq!(elastocap_mesh::TetMesh::read_vtu(&path).unwrap(), m);
     /// ```
     pub fn write_vtu(&self, path: impl AsRef<Path>) -> Result<(), Error> {
+        self.write_vtu_with(path, &[], &[])
+    }
+
+    /// [`TetMesh::write_vtu`] with extra scalar arrays: `point_data` holds `(name, values)` with
+    /// one value per vertex, `cell_data` one value per tetrahedron, written as `Float64` after
+    /// the built-in `boundary` (point data) and `surface`, `radius_ratio` (cell data), in the
+    /// order given. Values use Rust's shortest round-trip form (`NaN`, `inf` for non-finite
+    /// ones). [`TetMesh::read_vtu`] ignores every point and cell data array, so the mesh reads
+    /// back the same.
+    ///
+    /// Like [`TetMesh::write_vtu`] this computes the topology and so needs a valid mesh
+    /// ([`TetMesh::validate`]: no inverted cell).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] named `point_data` or `cell_data` when an array has the wrong
+    /// length (`value` is the length given) or a name that is empty, not made of ASCII letters,
+    /// digits, `_`, `-` and `.`, repeated, or one of the built-in names (`value` is the array's
+    /// index); the topology's [`Error::InvalidMesh`]; [`Error::Io`].
+    ///
+    /// ```
+    /// let m = elastocap_mesh::ball(1.0, 0.5, 1).unwrap();
+    /// let height: Vec<f64> = m.vertices.iter().map(|p| p[2]).collect();
+    /// let volume: Vec<f64> = (0..m.tets.len()).map(|t| m.tet_volume(t)).collect();
+    /// let path = std::env::temp_dir().join("elastocap-doctest-ball-with.vtu");
+    /// m.write_vtu_with(&path, &[("height", &height)], &[("volume", &volume)]).unwrap();
+    /// assert_eq!(elastocap_mesh::TetMesh::read_vtu(&path).unwrap(), m);
+    /// // One value per vertex, or the array is rejected.
+    /// assert!(m.write_vtu_with(&path, &[("height", &volume)], &[]).is_err());
+    /// ```
+    pub fn write_vtu_with(
+        &self,
+        path: impl AsRef<Path>,
+        point_data: &[(&str, &[f64])],
+        cell_data: &[(&str, &[f64])],
+    ) -> Result<(), Error> {
         let path = path.as_ref();
+        check_data(
+            "point_data",
+            point_data,
+            self.vertices.len(),
+            "one value per vertex",
+            &["boundary"],
+        )?;
+        check_data(
+            "cell_data",
+            cell_data,
+            self.tets.len(),
+            "one value per tetrahedron",
+            &["surface", "radius_ratio"],
+        )?;
         let topo = self.topology()?;
         let quality = self.quality();
         let mut cell_surface = vec![0u8; self.tets.len()];
         for &t in &topo.surface_triangle_tet {
             cell_surface[t] = 1;
         }
-        let mut s = String::with_capacity(64 * (self.vertices.len() + self.tets.len()) + 1024);
+        let extra: usize = point_data
+            .iter()
+            .chain(cell_data)
+            .map(|(_, v)| v.len())
+            .sum();
+        let mut s =
+            String::with_capacity(64 * (self.vertices.len() + self.tets.len()) + 24 * extra + 1024);
         s.push_str("<?xml version=\"1.0\"?>\n");
         s.push_str("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n");
         s.push_str("  <UnstructuredGrid>\n");
@@ -154,7 +257,9 @@ impl TetMesh {
         for &b in &topo.vertex_on_surface {
             let _ = writeln!(s, "{}", b as u8);
         }
-        s.push_str("        </DataArray>\n      </PointData>\n");
+        s.push_str("        </DataArray>\n");
+        push_arrays(&mut s, point_data);
+        s.push_str("      </PointData>\n");
         s.push_str("      <CellData>\n        <DataArray type=\"UInt8\" Name=\"surface\" format=\"ascii\">\n");
         for &c in &cell_surface {
             let _ = writeln!(s, "{c}");
@@ -163,7 +268,9 @@ impl TetMesh {
         for r in &quality.radius_ratios {
             let _ = writeln!(s, "{r}");
         }
-        s.push_str("        </DataArray>\n      </CellData>\n");
+        s.push_str("        </DataArray>\n");
+        push_arrays(&mut s, cell_data);
+        s.push_str("      </CellData>\n");
         s.push_str("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
         for p in &self.vertices {
             let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
@@ -606,6 +713,77 @@ mod tests {
         m.write_vtu(&p).unwrap();
         let r = TetMesh::read_vtu(&p).unwrap();
         assert_eq!(m, r);
+    }
+
+    #[test]
+    fn vtu_with_extra_arrays_reads_back_and_holds_them() {
+        let m = crate::ball(1.0, 0.5, 2).unwrap();
+        let p = tmp("with.vtu");
+        let x: Vec<f64> = m.vertices.iter().map(|v| v[0]).collect();
+        let vol: Vec<f64> = (0..m.tets.len()).map(|t| m.tet_volume(t)).collect();
+        let ones = vec![1.5; m.tets.len()];
+        m.write_vtu_with(&p, &[("x_coord", &x)], &[("volume", &vol), ("e.2", &ones)])
+            .unwrap();
+        assert_eq!(TetMesh::read_vtu(&p).unwrap(), m);
+        let text = std::fs::read_to_string(&p).unwrap();
+        // Each extra array once, in its section, with every value in round-trip form.
+        let body = |name: &str| {
+            let tag = format!("<DataArray type=\"Float64\" Name=\"{name}\" format=\"ascii\">\n");
+            assert_eq!(text.matches(&tag).count(), 1, "{name}");
+            let at = text.find(&tag).unwrap() + tag.len();
+            let end = at + text[at..].find("</DataArray>").unwrap();
+            let values = text[at..end]
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .map(String::from)
+                .collect::<Vec<_>>();
+            (at, values)
+        };
+        let (at_x, got_x) = body("x_coord");
+        assert_eq!(got_x, x.iter().map(|v| v.to_string()).collect::<Vec<_>>());
+        let (at_v, got_v) = body("volume");
+        assert_eq!(got_v, vol.iter().map(|v| v.to_string()).collect::<Vec<_>>());
+        assert_eq!(body("e.2").1, vec!["1.5".to_string(); m.tets.len()]);
+        let (pd, cd, pts) = (
+            text.find("</PointData>").unwrap(),
+            text.find("<CellData>").unwrap(),
+            text.find("<Points>").unwrap(),
+        );
+        assert!(at_x < pd && cd < at_v && at_v < pts);
+
+        // Without extras the output is write_vtu's, byte for byte.
+        let (a, b) = (tmp("plain.vtu"), tmp("plain-with.vtu"));
+        m.write_vtu(&a).unwrap();
+        m.write_vtu_with(&b, &[], &[]).unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    }
+
+    #[test]
+    fn vtu_with_rejects_bad_arrays() {
+        let m = crate::ball(1.0, 0.5, 2).unwrap();
+        let p = tmp("with-bad.vtu");
+        let nv = vec![0.0; m.vertices.len()];
+        let nc = vec![0.0; m.tets.len()];
+        let short = vec![0.0; 3];
+        let bad = |pd: &[(&str, &[f64])], cd: &[(&str, &[f64])]| match m
+            .write_vtu_with(&p, pd, cd)
+            .unwrap_err()
+        {
+            Error::InvalidParameter { name, value, .. } => (name, value),
+            e => panic!("{e}"),
+        };
+        assert_eq!(bad(&[("a", &short)], &[]), ("point_data", 3.0));
+        assert_eq!(bad(&[], &[("a", &nv)]), ("cell_data", nv.len() as f64));
+        assert_eq!(bad(&[("a", &nv), ("a", &nv)], &[]), ("point_data", 1.0));
+        assert_eq!(bad(&[("x\"y", &nv)], &[]), ("point_data", 0.0));
+        assert_eq!(bad(&[("", &nv)], &[]), ("point_data", 0.0));
+        assert_eq!(bad(&[("boundary", &nv)], &[]), ("point_data", 0.0));
+        assert_eq!(
+            bad(&[], &[("ok", &nc), ("surface", &nc)]),
+            ("cell_data", 1.0)
+        );
+        assert!(!p.exists(), "nothing is written for rejected arrays");
     }
 
     #[test]

@@ -100,7 +100,11 @@ impl SweepOptions {
         let n = ((self.from - self.to).abs() / self.step + 1e-9).floor() as usize;
         let dir = if self.to < self.from { -1.0 } else { 1.0 };
         let mut g: Vec<(f64, Branch)> = (0..=n)
-            .map(|k| (self.from + dir * self.step * k as f64, Branch::Forward))
+            // Rounded to 12 decimals so that 1 − 14·0.025 is written 0.65, not 0.6499999999999999.
+            .map(|k| {
+                let v = self.from + dir * self.step * k as f64;
+                ((v * 1e12).round() / 1e12, Branch::Forward)
+            })
             .collect();
         if self.back {
             let down: Vec<f64> = g.iter().map(|p| p.0).collect();

@@ -42,7 +42,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use crate::Output;
-use crate::error::ArgError;
+use crate::error::{ArgError, SceneError};
 use crate::quick;
 
 /// `elastocap`: quick questions about active elastocapillary solids (negative surface tension).
@@ -51,7 +51,7 @@ use crate::quick;
     name = "elastocap",
     version,
     about = "Active elastocapillarity from the command line: droplet thresholds, half-space \
-             dispersion, ellipsoid shape minima, ball meshes",
+             dispersion, ellipsoid shape minima, ball meshes, spring-mesh runs",
     long_about = None,
     arg_required_else_help = true,
     propagate_version = true
@@ -84,6 +84,8 @@ pub enum Command {
     Shape(quick::shape::ShapeArgs),
     /// Tetrahedral meshes: a disordered ball written as VTU
     Mesh(quick::mesh::MeshArgs),
+    /// Spring-mesh scene: relax the meshed ball while the activity λ_m falls; CSV, JSON, VTU, plot
+    Run(crate::run::RunArgs),
 }
 
 /// A runnable subcommand: computes its result and returns it as text and JSON.
@@ -101,6 +103,7 @@ impl Command {
             Command::Planar(a) => a.run(global),
             Command::Shape(a) => a.run(global),
             Command::Mesh(a) => a.run(global),
+            Command::Run(a) => a.run(global),
         }
     }
 }
@@ -150,9 +153,10 @@ fn report(e: &anyhow::Error) -> ExitCode {
     ExitCode::from(exit_status(e))
 }
 
-/// The exit status for an error: [`EXIT_USAGE`] for an [`ArgError`], else [`EXIT_RUNTIME`].
+/// The exit status for an error: [`EXIT_USAGE`] for an [`ArgError`] or a [`SceneError`], else
+/// [`EXIT_RUNTIME`].
 pub fn exit_status(e: &anyhow::Error) -> u8 {
-    if e.downcast_ref::<ArgError>().is_some() {
+    if e.downcast_ref::<ArgError>().is_some() || e.downcast_ref::<SceneError>().is_some() {
         EXIT_USAGE
     } else {
         EXIT_RUNTIME
@@ -213,5 +217,11 @@ mod tests {
         let e = anyhow::Error::new(ArgError::new("--l", "0", "l ≥ 2"));
         assert_eq!(exit_status(&e), EXIT_USAGE);
         assert_eq!(exit_status(&anyhow::anyhow!("no root")), EXIT_RUNTIME);
+        // Also under context (`scene x.json: ...`).
+        let e = anyhow::Error::new(SceneError::field("material.k_mm", "unknown field"))
+            .context("scene x.json");
+        assert_eq!(exit_status(&e), EXIT_USAGE);
+        let e = anyhow::Error::new(ArgError::new("material.k_m", "-1", "k_m > 0")).context("scene");
+        assert_eq!(exit_status(&e), EXIT_USAGE);
     }
 }

@@ -45,6 +45,47 @@ impl fmt::Display for ArgError {
 
 impl std::error::Error for ArgError {}
 
+/// A scene file of `elastocap run` that cannot be used as written: unreadable, not JSON, an
+/// unknown field, a field of the wrong type or a missing one, an inconsistent combination
+/// (exit status 2, like an [`ArgError`]). Values out of range are [`ArgError`]s whose flag is
+/// the field path (`material.k_m`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SceneError {
+    /// The field path (`material.k_mm`, `mesh.ball`), when the error is about one field.
+    pub field: Option<String>,
+    /// What is wrong, with the line and column for JSON errors.
+    pub what: String,
+}
+
+impl SceneError {
+    /// An error about `field`.
+    pub fn field(field: impl Into<String>, what: impl Into<String>) -> Self {
+        SceneError {
+            field: Some(field.into()),
+            what: what.into(),
+        }
+    }
+
+    /// An error about the whole file.
+    pub fn file(what: impl Into<String>) -> Self {
+        SceneError {
+            field: None,
+            what: what.into(),
+        }
+    }
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.field {
+            Some(field) => write!(f, "{field}: {}", self.what),
+            None => f.write_str(&self.what),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
 /// A library error that may be about one named parameter.
 pub trait ParamError: std::error::Error + Send + Sync + 'static {
     /// `(parameter name, what is allowed)` if the error rejects a parameter value.
@@ -87,6 +128,18 @@ impl ParamError for elastocap_mesh::Error {
                 name,
                 format!("a mesh of at most {limit} vertices (this asks for about {estimated:.0})"),
             )),
+            _ => None,
+        }
+    }
+}
+
+impl ParamError for elastocap_springs::Error {
+    fn rejected(&self) -> Option<(&'static str, String)> {
+        match self {
+            elastocap_springs::Error::InvalidParameter { name, allowed, .. } => {
+                Some((name, (*allowed).to_owned()))
+            }
+            elastocap_springs::Error::Mesh(e) => e.rejected(),
             _ => None,
         }
     }

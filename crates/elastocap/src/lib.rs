@@ -13,6 +13,8 @@
 //! elastocap mesh ball --edge 0.2 --out ball.vtu      # disordered ball mesh (VTU)
 //! elastocap mesh ball --vertices 650 --out ball.vtu  # ... edge chosen for ~650 vertices
 //! elastocap --json sphere mode --kappa-r 0.01        # one JSON object, for scripts
+//! elastocap run scenes/quick.json                    # spring-mesh run: λ_m from 1 down,
+//!                                                    # out/quick/series.{csv,json,png,svg}, VTU
 //! ```
 //!
 //! Every command prints plain text by default; with `--json` (anywhere on the command line) it
@@ -47,6 +49,7 @@ pub mod cli;
 pub mod error;
 pub mod output;
 pub mod quick;
+pub mod run;
 
 pub use error::ArgError;
 pub use output::Output;

@@ -7,6 +7,7 @@ mod dispersion;
 mod mesh;
 mod shape;
 mod special;
+mod springs;
 
 /// One reproducible figure.
 pub struct Scene {
@@ -26,6 +27,7 @@ pub fn all() -> Vec<Scene> {
     v.extend(special::scenes());
     v.extend(dispersion::scenes());
     v.extend(shape::scenes());
+    v.extend(springs::scenes());
     v.extend(mesh::scenes());
     v
 }
