@@ -260,19 +260,24 @@ fn term_energy<const K: usize>(set: &impl Elements<K>, x: &[f64]) -> f64 {
 }
 
 fn add_gradient<const K: usize>(set: &impl Elements<K>, x: &[f64], g: &mut [f64]) -> f64 {
+    // Keep only energy and gradient of each element: the local Hessian block array is ten
+    // times larger and copying it dominated the gradient's cost.
     let parts = map_chunks(set.count(), |r| {
-        r.map(|e| set.local(e, &gather(x, set.verts(e)), false))
-            .collect::<Vec<_>>()
+        r.map(|e| {
+            let l = set.local(e, &gather(x, set.verts(e)), false);
+            (l.energy, l.grad)
+        })
+        .collect::<Vec<_>>()
     });
     let mut energy = 0.0;
     let mut e = 0;
     for part in parts {
         let mut s = 0.0;
-        for l in part {
-            s += l.energy;
+        for (le, lg) in part {
+            s += le;
             for (a, &vi) in set.verts(e).iter().enumerate() {
                 for k in 0..3 {
-                    g[3 * vi + k] += l.grad[a][k];
+                    g[3 * vi + k] += lg[a][k];
                 }
             }
             e += 1;
