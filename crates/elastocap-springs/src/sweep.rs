@@ -236,6 +236,9 @@ pub fn sweep(
         // Size of the last jump that was refined away: a fold's jump does not shrink with the
         // step, a fast but continuous change does (roughly in proportion).
         let mut refined_jump: Option<f64> = None;
+        // Rate |Δλ|/|Δλ_m| of a fast but continuous change already classified in this grid
+        // step: later jumps are examined again only when much faster (a fold hiding behind it).
+        let mut settled_rate: Option<f64> = None;
         let jump_floor = opts.step / f64::from(2u32.pow(opts.jump_refinements.min(20)));
         let mut report;
         loop {
@@ -254,7 +257,9 @@ pub fn sweep(
                 (Some(a), Some(b)) => (a - b).abs(),
                 _ => 0.0,
             };
-            let jump = jump_size > opts.max_shape_jump;
+            let rate = jump_size / (next - lam).abs().max(f64::MIN_POSITIVE);
+            let jump =
+                jump_size > opts.max_shape_jump && settled_rate.is_none_or(|r| rate > 3.0 * r);
             let half = h.abs() / 2.0;
             let refine = (!report.converged && half >= opts.min_step * (1.0 - 1e-12))
                 || (jump && half >= jump_floor * (1.0 - 1e-12));
@@ -265,9 +270,16 @@ pub fn sweep(
                 h /= 2.0;
                 continue;
             }
-            if jump && refined_jump.is_none_or(|j| jump_size > 0.6 * j) {
-                snap = true;
-                fold = Some((lam, next));
+            if jump {
+                if refined_jump.is_none_or(|j| jump_size > 0.6 * j) {
+                    snap = true;
+                    fold = Some((lam, next));
+                    // One fold per grid step: the new branch is not refined again.
+                    settled_rate = Some(f64::INFINITY);
+                } else {
+                    settled_rate = Some(rate);
+                }
+                refined_jump = None;
             }
             x.copy_from_slice(&trial);
             lam = next;

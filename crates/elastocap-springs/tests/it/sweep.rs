@@ -48,9 +48,9 @@ fn grid_is_inclusive_and_hysteresis_goes_back() {
 }
 
 #[test]
-fn a_sweep_to_lambda_m_0_3_converges_at_every_step_through_the_snap_through() {
-    // A small ball (≈ 110 vertices) at the paper's parameters snaps into a worm near
-    // λ_m ≈ 0.43 and keeps elongating.
+fn a_sweep_to_lambda_m_0_3_converges_at_every_step_through_the_shape_change() {
+    // A small ball (≈ 110 vertices) at the paper's parameters turns into a worm below
+    // λ_m ≈ 0.4 and keeps elongating.
     let mesh = small_ball(21);
     let mut model = Model::new(&mesh, Material::paper(0.4), r2(), 1.0).unwrap();
     let mut x = model.rest_positions().to_vec();
@@ -77,38 +77,21 @@ fn a_sweep_to_lambda_m_0_3_converges_at_every_step_through_the_snap_through() {
         !recs[0].snap_through,
         "the first step has no previous shape to jump from"
     );
-    let snaps: Vec<f64> = recs
-        .iter()
-        .filter(|r| r.snap_through)
-        .map(|r| r.lambda_m)
-        .collect();
-    assert!(
-        !snaps.is_empty(),
-        "no snap-through found: {:?}",
-        recs.iter()
-            .map(|r| (
-                r.lambda_m,
-                r.substeps,
-                r.fit.as_ref().map(|f| f.semi_axes).ok()
-            ))
-            .collect::<Vec<_>>()
-    );
-    let first = recs.iter().find(|r| r.snap_through).unwrap();
-    let (lo, hi) = first.fold.unwrap();
-    assert!(
-        lo > hi && lo - hi <= 0.05 / 8.0 + 1e-12,
-        "fold bracket {lo}..{hi}"
-    );
-    // Before the fold the ball is nearly spherical, after it clearly not.
+    // On this mesh the ball elongates steeply but continuously between λ_m = 0.4 and 0.35 (the
+    // jump halves with the sub-step: 1.88, 0.89, 0.18 over 0.05, 0.025, 0.0125), so it is not
+    // called a snap-through; the 664-vertex ball's fold is checked by the regression
+    // `springs.fitted_kappa_r`. Measured: long axis 1.33 at 0.4, 3.56 at 0.35, 4.46 at 0.3.
     let axes = |r: &elastocap_springs::sweep::StepRecord| r.fit.as_ref().unwrap().semi_axes;
-    let before = recs.iter().rev().find(|r| r.lambda_m > lo + 1e-9).unwrap();
     let series: Vec<_> = recs
         .iter()
-        .map(|r| (r.lambda_m, r.snap_through, axes(r)))
+        .map(|r| (r.lambda_m, r.snap_through, r.substeps, axes(r)))
         .collect();
-    // Measured on this mesh: long axis 1.33 at λ_m = 0.4, 3.56 at 0.35 (a worm), 4.46 at 0.3.
-    assert!(axes(before)[2] < 1.5, "{series:?}");
-    assert!(axes(first)[2] > 1.5 * axes(before)[2], "{series:?}");
+    let at = |l: f64| recs.iter().find(|r| (r.lambda_m - l).abs() < 1e-9).unwrap();
+    assert!(recs.iter().all(|r| !r.snap_through), "{series:?}");
+    assert!(axes(at(0.45))[2] < 1.2, "{series:?}");
+    assert!(axes(at(0.35))[2] > 2.0 * axes(at(0.4))[2], "{series:?}");
+    // Refinement resolved the fast change: more than one relaxation in those steps.
+    assert!(at(0.35).substeps > 1, "{series:?}");
     let end = recs.last().unwrap();
     assert!(axes(end)[2] / axes(end)[0] > 3.0, "{series:?}");
     assert!((model.lambda_m() - 0.3).abs() < 1e-12);
