@@ -12,7 +12,9 @@ use crate::ctx::Ctx;
 use crate::plot::{self, Axis, Chart, Draw, FAMILY, Legend, Series, pe, viridis};
 use anyhow::anyhow;
 use elastocap_mesh::{Solid, TetMesh, ball, edge_for_vertices};
-use elastocap_shape::{MinimaOptions, MooneyRivlinEllipsoid, Shape, critical_point, minima_along_gamma};
+use elastocap_shape::{
+    MinimaOptions, MooneyRivlinEllipsoid, Shape, critical_point, minima_along_gamma,
+};
 use elastocap_springs::continuum::{gamma_r, model_surface_stress, paper_gamma};
 use elastocap_springs::fit::{EllipsoidFit, ShapeClass};
 use elastocap_springs::kappa_fit::{KappaFit, fit_kappa_r, kappa_r_from_fold};
@@ -85,13 +87,14 @@ const DARK_RED: RGBColor = RGBColor(170, 0, 0);
 const RED: RGBColor = RGBColor(214, 39, 40);
 const PURPLE: RGBColor = RGBColor(148, 103, 189);
 
-fn alpha_style(alpha: f64) -> (Marker, RGBColor, &'static str) {
+/// Marker, colour and size (pixels) of each α_m: sizes nest, so coinciding series stay visible.
+fn alpha_style(alpha: f64) -> (Marker, RGBColor, i32) {
     if alpha < 0.15 {
-        (Marker::Triangle, GREEN, "triangles")
+        (Marker::Triangle, GREEN, 8)
     } else if alpha < 0.35 {
-        (Marker::Circle, BLUE, "circles")
+        (Marker::Circle, BLUE, 6)
     } else {
-        (Marker::Square, ORANGE, "squares")
+        (Marker::Square, ORANGE, 4)
     }
 }
 
@@ -106,30 +109,53 @@ struct Run {
     records: Vec<StepRecord>,
     /// Relaxed positions at each record.
     positions: Vec<Vec<f64>>,
+    /// Cut short after consecutive non-converged steps.
+    stopped_early: bool,
     seconds: f64,
 }
 
+/// Runs one sweep from the undeformed ball. With `stop_after = Some(n)` the sweep is cut short
+/// after n consecutive non-converged grid points (the mesh has run away; the rest would only
+/// repeat expensive failing relaxations); `Run::stopped_early` says so.
 fn run_sweep(
     mesh: &TetMesh,
     material: Material,
     conventions: Conventions,
     opts: &SweepOptions,
     pb: &ProgressBar,
+    stop_after: Option<usize>,
 ) -> anyhow::Result<Run> {
     let t0 = Instant::now();
     let mut model = Model::new(mesh, material, conventions, opts.from)?;
     let mut x = model.rest_positions().to_vec();
     let mut positions = Vec::new();
-    let records = sweep(&mut model, &mut x, opts, |_, xs| {
+    let mut records = Vec::new();
+    let mut failures = 0;
+    let mut stopped_early = false;
+    let result = sweep(&mut model, &mut x, opts, |r, xs| {
         positions.push(xs.to_vec());
+        records.push(r.clone());
         pb.inc(1);
+        failures = if r.report.converged { 0 } else { failures + 1 };
+        if stop_after.is_some_and(|n| failures >= n) {
+            stopped_early = true;
+            return Err(elastocap_springs::Error::InvalidInput {
+                what: format!("stopped after {failures} consecutive non-converged steps"),
+            });
+        }
         Ok(())
-    })?;
+    });
+    if let Err(e) = result
+        && !stopped_early
+    {
+        return Err(e.into());
+    }
     Ok(Run {
         alpha_m: material.alpha_m,
         model,
         records,
         positions,
+        stopped_early,
         seconds: t0.elapsed().as_secs_f64(),
     })
 }
@@ -202,7 +228,7 @@ fn paper_sweeps(ctx: &Ctx) -> anyhow::Result<Arc<Sweeps>> {
     let pb = ctx.progress((ALPHAS.len() * opts.grid().len()) as u64, "λ_m sweeps");
     let runs = ALPHAS
         .par_iter()
-        .map(|&a| run_sweep(&mesh, Material::paper(a), conventions, &opts, &pb))
+        .map(|&a| run_sweep(&mesh, Material::paper(a), conventions, &opts, &pb, None))
         .collect::<anyhow::Result<Vec<Run>>>()?;
     pb.finish_and_clear();
     let edge_mean = runs[0].model.edge_mean();
@@ -422,7 +448,7 @@ fn theory(kappa_r: f64, alpha: f64, gmax: f64, n: usize) -> anyhow::Result<Theor
 impl Theory {
     /// Curves of each branch (shape, rank within the shape), solid where global, dashed where
     /// metastable.
-    fn curves(&self, color: RGBColor) -> Vec<Curve> {
+    fn curves(&self, color: RGBColor, width: u32) -> Vec<Curve> {
         let mut out = Vec::new();
         for shape in [Shape::Pancake, Shape::Sphere, Shape::Worm] {
             for rank in 0..2 {
@@ -444,6 +470,7 @@ impl Theory {
                             pts,
                             color,
                             dashed: !global,
+                            width,
                         });
                     }
                 }
@@ -481,12 +508,14 @@ struct Marks {
     marker: Marker,
     color: RGBColor,
     filled: bool,
+    size: i32,
 }
 
 struct Curve {
     pts: Vec<(f64, f64)>,
     color: RGBColor,
     dashed: bool,
+    width: u32,
 }
 
 struct Panel {
@@ -500,7 +529,7 @@ struct Panel {
 }
 
 enum Key {
-    Mark(Marker, RGBColor, bool),
+    Mark(Marker, RGBColor, bool, i32),
     Line(RGBColor, bool),
     Text,
 }
@@ -589,11 +618,16 @@ impl Draw for Panel {
             for seg in segments(&c.pts, self.y) {
                 if c.dashed {
                     chart
-                        .draw_series(DashedLineSeries::new(seg, 7, 5, c.color.stroke_width(2)))
+                        .draw_series(DashedLineSeries::new(
+                            seg,
+                            7,
+                            5,
+                            c.color.stroke_width(c.width),
+                        ))
                         .map_err(pe)?;
                 } else {
                     chart
-                        .draw_series(LineSeries::new(seg, c.color.stroke_width(2)))
+                        .draw_series(LineSeries::new(seg, c.color.stroke_width(c.width)))
                         .map_err(pe)?;
                 }
             }
@@ -612,7 +646,7 @@ impl Draw for Panel {
                     m.marker,
                     m.color,
                     m.filled,
-                    5,
+                    m.size,
                 )?;
             }
         }
@@ -633,7 +667,7 @@ fn draw_key<DB: DrawingBackend>(
             _ => 46,
         };
         match k {
-            Key::Mark(m, c, filled) => draw_marker(area, (24, y), *m, *c, *filled, 5)?,
+            Key::Mark(m, c, filled, size) => draw_marker(area, (24, y), *m, *c, *filled, *size)?,
             Key::Line(c, dashed) => {
                 if *dashed {
                     for k in 0..3 {
@@ -871,32 +905,36 @@ fn fig3e(ctx: &mut Ctx) -> anyhow::Result<()> {
             .map(|p| p.1)
             .fold((1.0f64, 1.0f64), |(a, b), y| (a.min(y), b.max(y)));
         let y = ((ylo - 0.1).max(0.0), (yhi + 0.12).min(4.0));
+        // The fitted theory first and wider, so the paper's (black) stays visible on top.
         let mut curves = Vec::new();
-        let t_paper = theory(KAPPA_PAPER, alpha_star, xmax, n_theory)?;
-        curves.extend(t_paper.curves(BLACK));
-        let mut tjson = vec![json!({"which": "paper fit κ̃_R = 0.3", "theory": t_paper.json()})];
+        let mut tjson = Vec::new();
         if let Ok(k) = &f.least_squares
             && let Some(a) = k.alpha_star
         {
             let t = theory(k.kappa_r, a, xmax, n_theory)?;
-            curves.extend(t.curves(PURPLE));
+            curves.extend(t.curves(PURPLE, 4));
             tjson.push(json!({"which": "fitted κ̃_R (least squares)", "theory": t.json()}));
         }
+        let t_paper = theory(KAPPA_PAPER, alpha_star, xmax, n_theory)?;
+        curves.extend(t_paper.curves(BLACK, 2));
+        tjson.push(json!({"which": "paper fit κ̃_R = 0.3", "theory": t_paper.json()}));
         theories.push(json!({"mapping": which, "curves": tjson}));
         let mut marks = Vec::new();
         for (alpha, c) in &classified {
-            let (m, col, _) = alpha_style(*alpha);
+            let (m, col, size) = alpha_style(*alpha);
             marks.push(Marks {
                 pts: c.triaxial.clone(),
                 marker: m,
                 color: GREY,
                 filled: false,
+                size,
             });
             marks.push(Marks {
                 pts: c.uniaxial.clone(),
                 marker: m,
                 color: col,
                 filled: true,
+                size,
             });
         }
         for (_, c) in &classified {
@@ -905,12 +943,14 @@ fn fig3e(ctx: &mut Ctx) -> anyhow::Result<()> {
                 marker: Marker::Cross,
                 color: DARK_RED,
                 filled: false,
+                size: 5,
             });
             marks.push(Marks {
                 pts: c.inverted.clone(),
                 marker: Marker::Ring,
                 color: RED,
                 filled: false,
+                size: 6,
             });
         }
         panels.push(Panel {
@@ -927,32 +967,38 @@ fn fig3e(ctx: &mut Ctx) -> anyhow::Result<()> {
 
     let mut key: Vec<(Key, String)> = Vec::new();
     for r in &s.runs {
-        let (m, col, _) = alpha_style(r.alpha_m);
+        let (m, col, size) = alpha_style(r.alpha_m);
         key.push((
-            Key::Mark(m, col, true),
+            Key::Mark(m, col, true, size.min(6)),
             format!("α_m = {}: uniaxial, fitted λ", r.alpha_m),
         ));
     }
     for r in &s.runs {
-        let (m, _, _) = alpha_style(r.alpha_m);
+        let (m, _, size) = alpha_style(r.alpha_m);
         key.push((
-            Key::Mark(m, GREY, false),
+            Key::Mark(m, GREY, false, size.min(6)),
             format!("α_m = {}: triaxial (no λ) *", r.alpha_m),
         ));
     }
-    key.push((Key::Mark(Marker::Cross, DARK_RED, false), "not converged".into()));
     key.push((
-        Key::Mark(Marker::Ring, RED, false),
+        Key::Mark(Marker::Cross, DARK_RED, false, 5),
+        "not converged".into(),
+    ));
+    key.push((
+        Key::Mark(Marker::Ring, RED, false, 5),
         "inverted cells in the mesh".into(),
     ));
     key.push((
         Key::Line(BLACK, false),
         format!("theory κ̃_R = 0.3, α̃ = α̃* = {alpha_star:.3}: global min"),
     ));
-    key.push((Key::Line(BLACK, true), "    the same: metastable minima".into()));
+    key.push((
+        Key::Line(BLACK, true),
+        "    the same: metastable minima".into(),
+    ));
     key.push((
         Key::Line(PURPLE, false),
-        "theory at κ̃_R fitted to α_m = 0.4 (global)".into(),
+        "theory, κ̃_R fitted to α_m = 0.4: global".into(),
     ));
     key.push((Key::Line(PURPLE, true), "    the same: metastable".into()));
     key.push((Key::Text, String::new()));
@@ -960,24 +1006,39 @@ fn fig3e(ctx: &mut Ctx) -> anyhow::Result<()> {
         Key::Text,
         "* plotted at the largest-deviation semi-axis".into(),
     ));
-    key.push((Key::Text, "   over (abc)^⅓, not a λ".into()));
+    key.push((Key::Text, "   over (abc)^⅓, not a λ; marker sizes".into()));
+    key.push((Key::Text, "   nest where the α_m series coincide".into()));
     key.push((Key::Text, String::new()));
     let fit_line = |name: &str, f: &Fits| -> Vec<String> {
         let ls = match &f.least_squares {
             Ok(k) => format!(
-                "κ̃_R = {:.3} (rms {:.3}, {} pts)",
+                "κ̃_R = {:.3}{}, rms {:.3}",
                 k.kappa_r,
+                if k.kappa_r > 0.6249 {
+                    " (5/8 bound)"
+                } else {
+                    ""
+                },
                 k.rms.unwrap_or(f64::NAN),
-                k.n_points
             ),
-            Err(e) => format!("fit failed: {}", e.chars().take(30).collect::<String>()),
+            Err(e) => format!("failed: {}", e.chars().take(30).collect::<String>()),
         };
-        let ff = match &f.from_fold {
-            Ok(k) => format!("κ̃_R = {:.3}", k.kappa_r),
-            Err(_) => "none (no fold)".into(),
+        let ff = match (&f.from_fold, f.fold_gamma) {
+            (Ok(k), _) => format!(
+                "κ̃_R = {:.3}{}",
+                k.kappa_r,
+                if k.alpha_star.is_none() {
+                    " (> 5/8: no α̃*)"
+                } else {
+                    ""
+                }
+            ),
+            (Err(_), Some(g)) => format!("none (|γ̃| = {g:.2} < 5/4)"),
+            (Err(_), None) => "none (no fold)".into(),
         };
+        let n = f.points.len();
         vec![
-            format!("{name} mapping, α_m = 0.4 fit:"),
+            format!("{name} mapping, α_m = 0.4 fit ({n} pts):"),
             format!("   least squares {ls}"),
             format!("   fold at critical point: {ff}"),
         ]
@@ -1008,16 +1069,16 @@ fn fig3e(ctx: &mut Ctx) -> anyhow::Result<()> {
         key,
         panel_width: 620,
     };
-    plot::save_custom(ctx, "", (2 * 620 + 370, 600), &fig)?;
+    plot::save_custom(ctx, "", (2 * 620 + 400, 600), &fig)?;
     Ok(())
 }
 
 // ---------------------------------------------------------------------------------------------
 // fig3d: renderings of relaxed meshes
 
-// Camera: orthographic, elevation 25°, azimuth 30°, each shape rotated onto its fitted principal
+// Camera: orthographic, elevation 35°, azimuth 30°, each shape rotated onto its fitted principal
 // axes (long → x, middle → y, short → z).
-const ELEVATION_DEG: f64 = 25.0;
+const ELEVATION_DEG: f64 = 35.0;
 const AZIMUTH_DEG: f64 = 30.0;
 
 struct Camera {
@@ -1109,7 +1170,10 @@ fn render(run: &Run, idx: usize, title: String) -> anyhow::Result<Render> {
                 ShapeClass::Triaxial => format!("triaxial, {} (no λ)", likeness(a)),
                 c => format!("{c}, λ = {:.3}", f.lambda.unwrap_or(f64::NAN)),
             };
-            lines.push(format!("axes {:.2}, {:.2}, {:.2}: {class}", a[0], a[1], a[2]));
+            lines.push(format!(
+                "axes {:.2}, {:.2}, {:.2}: {class}",
+                a[0], a[1], a[2]
+            ));
         }
         Err(e) => lines.push(format!("ellipsoid fit failed: {e}")),
     }
@@ -1130,6 +1194,7 @@ fn draw_render<DB: DrawingBackend>(
     r: &Render,
     scale: f64,
     vrange: (f64, f64),
+    log: bool,
 ) -> plot::Result<()> {
     let cam = camera();
     let (w, h) = area.dim_in_pixel();
@@ -1177,7 +1242,7 @@ fn draw_render<DB: DrawingBackend>(
     vis.sort_by(|x, y| x.0.total_cmp(&y.0));
     for (_, k, shade) in vis {
         let pts: Vec<(i32, i32)> = r.tris[k].iter().map(|&i| proj(r.verts[i])).collect();
-        let t = (r.values[k] - vrange.0) / (vrange.1 - vrange.0);
+        let t = colour_t(r.values[k], vrange, log);
         let RGBColor(cr, cg, cb) = viridis(t);
         let sc = |c: u8| (c as f64 * shade).round().clamp(0.0, 255.0) as u8;
         let fill = RGBColor(sc(cr), sc(cg), sc(cb));
@@ -1194,11 +1259,36 @@ fn draw_render<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Three significant digits.
+fn sig3(v: f64) -> String {
+    let a = v.abs();
+    if a >= 100.0 || a == 0.0 {
+        format!("{v:.0}")
+    } else if a >= 10.0 {
+        format!("{v:.1}")
+    } else if a >= 1.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    }
+}
+
+/// Position in [0, 1] of v on the colour scale.
+fn colour_t(v: f64, (lo, hi): (f64, f64), log: bool) -> f64 {
+    if log {
+        (v.max(lo) / lo).ln() / (hi / lo).ln()
+    } else {
+        (v - lo) / (hi - lo)
+    }
+}
+
 struct Fig3d {
     renders: Vec<Render>,
     overview: Chart,
     scale: f64,
     vrange: (f64, f64),
+    /// Logarithmic colour scale (all values positive).
+    log: bool,
     panel: (u32, u32),
     note: String,
 }
@@ -1210,7 +1300,7 @@ impl Draw for Fig3d {
         let cells = top.split_evenly((2, 3));
         for (k, cell) in cells.iter().enumerate() {
             if k < self.renders.len() {
-                draw_render(cell, &self.renders[k], self.scale, self.vrange)?;
+                draw_render(cell, &self.renders[k], self.scale, self.vrange, self.log)?;
             } else if k == 5 {
                 self.overview.draw(cell)?;
             }
@@ -1232,15 +1322,23 @@ impl Draw for Fig3d {
                 BLACK.stroke_width(1),
             ))
             .map_err(pe)?;
-        for (frac, v) in [
-            (0.0, self.vrange.0),
-            (0.5, 0.5 * (self.vrange.0 + self.vrange.1)),
-            (1.0, self.vrange.1),
-        ] {
+        for frac in [0.0, 0.25, 0.5, 0.75, 1.0] {
+            let (lo, hi) = self.vrange;
+            let v = if self.log {
+                lo * (hi / lo).powf(frac)
+            } else {
+                lo + (hi - lo) * frac
+            };
             let x = x0 + (frac * bw as f64) as i32;
             bottom
+                .draw(&PathElement::new(
+                    vec![(x, y0 + bh), (x, y0 + bh + 3)],
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(pe)?;
+            bottom
                 .draw(&Text::new(
-                    format!("{v:.3}"),
+                    sig3(v),
                     (x - 16, y0 + bh + 4),
                     (FAMILY, 13).into_font(),
                 ))
@@ -1248,7 +1346,10 @@ impl Draw for Fig3d {
         }
         bottom
             .draw(&Text::new(
-                "excess cell energy density".to_string(),
+                format!(
+                    "excess cell energy density ({} colour scale)",
+                    if self.log { "log" } else { "linear" }
+                ),
                 (x0 + bw + 50, y0 - 2),
                 (FAMILY, 14).into_font(),
             ))
@@ -1269,6 +1370,24 @@ impl Draw for Fig3d {
             .map_err(pe)?;
         Ok(())
     }
+}
+
+/// |ln| of the semi-axis ratio above which a change between grid points counts as the second
+/// jump of fig3d (22 %).
+const SECOND_JUMP_MIN: f64 = 0.2;
+
+/// The pair of consecutive records after the first snap-through whose semi-axes change most
+/// (max |ln(a′/a)| over the three sorted axes), with that change.
+fn largest_later_change(run: &Run) -> Option<(usize, usize, f64)> {
+    let first = run.records.iter().position(|r| r.snap_through)?;
+    (first + 1..run.records.len())
+        .filter_map(|i| {
+            let a = run.records[i - 1].fit.as_ref().ok()?.semi_axes;
+            let b = run.records[i].fit.as_ref().ok()?.semi_axes;
+            let d = (0..3).map(|k| (b[k] / a[k]).ln().abs()).fold(0.0, f64::max);
+            Some((i - 1, i, d))
+        })
+        .max_by(|x, y| x.2.total_cmp(&y.2))
 }
 
 /// Index of the record just before and at the `k`-th snap-through of a run.
@@ -1306,7 +1425,7 @@ fn fig3d(ctx: &mut Ctx) -> anyhow::Result<()> {
     );
     ctx.param(
         "colour",
-        "per boundary face: (energy of its cell − the same cell's energy in the passive undeformed ball at λ_m = 1)/rest cell volume (Model::cell_energies), viridis over the 2–98 % range of all faces shown",
+        "per boundary face: (energy of its cell − the same cell's energy in the passive undeformed ball at λ_m = 1)/rest cell volume (Model::cell_energies), viridis over the 2–98 % range of all faces shown, on a log scale when that range is positive",
     );
     let r4 = run_of(&s, ALPHA_FIT)?;
     let r0 = run_of(&s, 0.0)?;
@@ -1316,40 +1435,57 @@ fn fig3d(ctx: &mut Ctx) -> anyhow::Result<()> {
     match snap_pair(r4, 0) {
         Some((b, a)) => {
             picks.push((r4, b, "A  before the first snap-through".into()));
-            picks.push((
-                r4,
-                a,
-                format!("B  just after it{}", fold_text(r4, a)),
-            ));
+            picks.push((r4, a, format!("B  just after it{}", fold_text(r4, a))));
         }
         None => {
-            notes.push("α_m = 0.4: no snap-through reached; A and B show the last two steps".into());
+            notes
+                .push("α_m = 0.4: no snap-through reached; A and B show the last two steps".into());
             let n = last(r4);
-            picks.push((r4, n.saturating_sub(1), "A  α_m = 0.4 (no snap reached)".into()));
+            picks.push((
+                r4,
+                n.saturating_sub(1),
+                "A  α_m = 0.4 (no snap reached)".into(),
+            ));
             picks.push((r4, n, "B  α_m = 0.4, last step (no snap)".into()));
         }
     }
     picks.push((r0, last(r0), "C  α_m = 0 at the end of its sweep".into()));
-    let second = snap_pair(r4, 1)
-        .map(|p| (r4, p, "second"))
-        .or_else(|| {
-            s.runs
-                .iter()
-                .filter(|r| r.alpha_m != ALPHA_FIT)
-                .rev()
-                .find_map(|r| snap_pair(r, 0).map(|p| (r, p, "first")))
+    // The second jump: the largest change of a semi-axis between two grid points after the
+    // first snap-through (α_m = 0.4 first, then the others), whether or not the sweep's
+    // refinement flagged it as a snap-through.
+    let mut extra: Vec<(usize, String)> = Vec::new();
+    let second = std::iter::once(r4)
+        .chain(s.runs.iter().filter(|r| r.alpha_m != ALPHA_FIT).rev())
+        .find_map(|r| {
+            largest_later_change(r)
+                .filter(|c| c.2 >= SECOND_JUMP_MIN)
+                .map(|c| (r, c))
         });
     match second {
-        Some((r, (b, a), which)) => {
-            picks.push((r, b, format!("D  before the {which} snap-through")));
+        Some((r, (b, a, d))) => {
+            picks.push((r, b, "D  before the largest later shape change".into()));
             picks.push((r, a, format!("E  just after it{}", fold_text(r, a))));
+            extra.push((
+                picks.len() - 1,
+                format!(
+                    "semi-axes change by up to {:.0} % from D; snap-through flagged: {}",
+                    100.0 * (d.exp() - 1.0),
+                    if r.records[a].snap_through { "yes" } else { "no" }
+                ),
+            ));
         }
-        None => notes.push("no second snap-through in any sweep: panels D, E left out".into()),
+        None => notes.push(format!(
+            "no semi-axis changes by more than {:.0} % between grid points after the first snap in any sweep: panels D, E left out",
+            100.0 * (SECOND_JUMP_MIN.exp() - 1.0)
+        )),
     }
-    let renders: Vec<Render> = picks
+    let mut renders: Vec<Render> = picks
         .iter()
         .map(|(r, i, t)| render(r, *i, t.clone()))
         .collect::<anyhow::Result<_>>()?;
+    for (k, line) in extra {
+        renders[k].lines.push(line);
+    }
     ctx.data(
         "renders",
         picks
@@ -1382,7 +1518,8 @@ fn fig3d(ctx: &mut Ctx) -> anyhow::Result<()> {
     } else {
         (q(0.0), q(0.0) + 1.0)
     };
-    ctx.data("colour_range", vrange);
+    let log = vrange.0 > 0.0;
+    ctx.data("colour_range", json!({"range": vrange, "log": log}));
     let panel = (520u32, 430u32);
     let cam = camera();
     let mut scale = f64::INFINITY;
@@ -1402,45 +1539,48 @@ fn fig3d(ctx: &mut Ctx) -> anyhow::Result<()> {
             .min((panel.0 as f64 / 2.0 - 12.0) / ux)
             .min(((panel.1 as f64 - top) / 2.0 - 8.0) / uy);
     }
-    // Overview: the shape measure along the sweeps, with the rendered states.
+    // Overview: the fitted semi-axes along the sweeps, with the rendered states.
     let mut overview = Chart::new(
-        "F  shape along the sweeps",
+        "F  fitted semi-axes a ≤ b ≤ c along the sweeps",
         Axis::lin("λ_m"),
-        Axis::lin("fitted λ or largest-deviation ratio"),
+        Axis::lin("semi-axis / R"),
     );
     for r in &s.runs {
         let (_, col, _) = alpha_style(r.alpha_m);
-        let pts: Vec<(f64, f64)> = r
-            .records
-            .iter()
-            .map(|x| {
-                (
-                    x.lambda_m,
-                    x.fit.as_ref().map(shape_measure).unwrap_or(f64::NAN),
-                )
-            })
-            .collect();
-        overview = overview.with(Series {
-            label: Some(format!("α_m = {}", r.alpha_m)),
-            points: pts,
-            color: col,
-            style: plot::Style::LinePoints,
-            width: 2,
-        });
+        for k in 0..3 {
+            let pts: Vec<(f64, f64)> = r
+                .records
+                .iter()
+                .map(|x| {
+                    (
+                        x.lambda_m,
+                        x.fit.as_ref().map(|f| f.semi_axes[k]).unwrap_or(f64::NAN),
+                    )
+                })
+                .collect();
+            let mut series = Series {
+                label: Some(format!("α_m = {}", r.alpha_m)),
+                points: pts,
+                color: col,
+                style: if r.alpha_m == ALPHA_FIT {
+                    plot::Style::LinePoints
+                } else {
+                    plot::Style::Dashed
+                },
+                width: 2,
+            };
+            if k > 0 {
+                series = series.unlabelled();
+            }
+            overview = overview.with(series);
+        }
     }
-    let (ylo, yhi) = s
-        .runs
-        .iter()
-        .flat_map(|r| r.records.iter())
-        .filter_map(|x| x.fit.as_ref().ok().map(shape_measure))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
-    let dy = if yhi > ylo { yhi - ylo } else { 1.0 };
     for (r, i, t) in &picks {
         let rec = &r.records[*i];
         if let Ok(f) = &rec.fit {
             let letter = t.chars().next().unwrap_or('?').to_string();
             overview = overview.label(
-                (rec.lambda_m + 0.01, shape_measure(f) + 0.03 * dy),
+                (rec.lambda_m + 0.008, f.semi_axes[2] + 0.12),
                 &letter,
                 BLACK,
             );
@@ -1450,7 +1590,11 @@ fn fig3d(ctx: &mut Ctx) -> anyhow::Result<()> {
     let note = format!(
         "{} vertices; k_m = 0.013, κ_m = 2.5, B_m = 5·10⁴, R = 1; rest-length² spring constants{}{}",
         s.vertices,
-        if ctx.quick { "; QUICK (coarse ball)" } else { "" },
+        if ctx.quick {
+            "; QUICK (coarse ball)"
+        } else {
+            ""
+        },
         if notes.is_empty() {
             String::new()
         } else {
@@ -1462,6 +1606,7 @@ fn fig3d(ctx: &mut Ctx) -> anyhow::Result<()> {
         overview,
         scale,
         vrange,
+        log,
         panel,
         note,
     };
@@ -1487,9 +1632,13 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 // conventions
 
 /// Vertex count of the conventions scene's ball (full run).
-const CONV_VERTICES: usize = VERTICES;
+/// Coarser than the paper's ≈ 660: 20 sweeps of the ≈ 660-vertex ball take 10+ minutes on 2 cores
+/// (the snap-through steps dominate), ≈ 300 vertices keeps the scene near 2 minutes.
+const CONV_VERTICES: usize = 300;
 /// Grid step of the conventions scene.
 const CONV_STEP: f64 = 0.05;
+/// Consecutive non-converged grid points after which a conventions sweep is cut short.
+const CONV_STOP_AFTER: usize = 2;
 /// The α_m of the conventions scene.
 const CONV_ALPHAS: [f64; 2] = [0.0, 0.4];
 
@@ -1563,11 +1712,14 @@ struct ConvRow {
     alpha_m: f64,
     initial_shape_measure: Option<f64>,
     onset_lambda_m: Option<f64>,
+    onset_relative_lambda_m: Option<f64>,
     fold_lambda_m: Option<f64>,
     fold_interval: Option<(f64, f64)>,
     snaps: usize,
     final_lambda_m: f64,
     final_shape: String,
+    final_fit_error: Option<String>,
+    stopped_early: bool,
     final_axes: Option<[f64; 3]>,
     final_lambda: Option<f64>,
     max_inverted_cells: usize,
@@ -1584,10 +1736,14 @@ struct ConvRow {
 
 fn conv_row(spec: &ConvSpec, run: &Run, mu: (f64, String)) -> ConvRow {
     let recs = &run.records;
-    let onset = recs.iter().find_map(|r| {
-        let m = r.fit.as_ref().ok().map(shape_measure)?;
-        ((m - 1.0).abs() > ONSET_TOL).then_some(r.lambda_m)
-    });
+    let measure = |r: &StepRecord| r.fit.as_ref().ok().map(shape_measure);
+    let onset_from = |m0: f64| {
+        recs.iter().find_map(|r| {
+            let m = measure(r)?;
+            ((m - m0).abs() > ONSET_TOL).then_some(r.lambda_m)
+        })
+    };
+    let initial = measure(&recs[0]);
     let first_snap = recs.iter().find(|r| r.snap_through);
     let fin = &recs[recs.len() - 1];
     let ffit = fin.fit.as_ref().ok();
@@ -1595,8 +1751,9 @@ fn conv_row(spec: &ConvSpec, run: &Run, mu: (f64, String)) -> ConvRow {
         convention: spec.code.clone(),
         conventions: conventions_json(&spec.c),
         alpha_m: run.alpha_m,
-        initial_shape_measure: recs[0].fit.as_ref().ok().map(shape_measure),
-        onset_lambda_m: onset,
+        initial_shape_measure: initial,
+        onset_lambda_m: onset_from(1.0),
+        onset_relative_lambda_m: initial.and_then(onset_from),
         fold_lambda_m: first_snap.map(|r| r.lambda_m),
         fold_interval: first_snap.and_then(|r| r.fold),
         snaps: recs.iter().filter(|r| r.snap_through).count(),
@@ -1606,8 +1763,10 @@ fn conv_row(spec: &ConvSpec, run: &Run, mu: (f64, String)) -> ConvRow {
                 format!("triaxial ({})", likeness(f.semi_axes))
             }
             Ok(f) => f.shape.as_str().to_string(),
-            Err(e) => format!("fit failed: {e}"),
+            Err(_) => "fit failed".into(),
         },
+        final_fit_error: fin.fit.as_ref().err().cloned(),
+        stopped_early: run.stopped_early,
         final_axes: ffit.map(|f| f.semi_axes),
         final_lambda: fin.fitted_lambda(),
         max_inverted_cells: recs.iter().map(|r| r.inverted_cells).max().unwrap_or(0),
@@ -1636,17 +1795,17 @@ fn opt(v: Option<f64>, digits: usize) -> String {
 
 fn markdown(rows: &[ConvRow], header: &str) -> String {
     let mut s = String::from(header);
-    s.push_str("\n\n| convention (spring constant \\| bending reference \\| surface model) | α_m | shape at λ_m = 1 | onset λ_m | fold λ_m (interval) | snaps | final shape (λ_m) | final axes | max inverted | min ΔV/V | γ at fold (γ̃_R) | γ at final (γ̃_R) | μ used | non-converged | s |\n");
-    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str("\n\n| convention (spring constant \\| bending reference \\| surface model) | α_m | shape at λ_m = 1 | onset λ_m (shape vs 1) | onset λ_m (shape vs shape at λ_m = 1) | fold λ_m (interval) | snaps | final shape (λ_m) | final axes | max inverted | min ΔV/V | γ at fold (γ̃_R) | γ at final (γ̃_R) | μ used | non-converged | s |\n");
+    s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in rows {
         let fold = match (r.fold_lambda_m, r.fold_interval) {
             (Some(l), Some((a, b))) => format!("{l:.3} ({a:.4}–{b:.4})"),
             (Some(l), None) => format!("{l:.3}"),
             _ => "none".into(),
         };
-        let axes = r
-            .final_axes
-            .map_or("-".into(), |a| format!("{:.2}, {:.2}, {:.2}", a[0], a[1], a[2]));
+        let axes = r.final_axes.map_or("-".into(), |a| {
+            format!("{:.2}, {:.2}, {:.2}", a[0], a[1], a[2])
+        });
         let gf = match (r.gamma_at_fold, r.gamma_r_at_fold) {
             (Some(g), Some(t)) => format!("{g:.3} ({t:.3})"),
             _ => "-".into(),
@@ -1665,14 +1824,16 @@ fn markdown(rows: &[ConvRow], header: &str) -> String {
             )
         };
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} ({:.3}) | {} | {} | {:.2e} | {} | {:.3} ({:.3}) | {:.3} | {} | {:.1} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {}{} ({:.3}) | {} | {} | {:.2e} | {} | {:.3} ({:.3}) | {:.3} | {} | {:.1} |\n",
             r.convention.replace('|', "\\|"),
             r.alpha_m,
             opt(r.initial_shape_measure, 3),
             opt(r.onset_lambda_m, 3),
+            opt(r.onset_relative_lambda_m, 3),
             fold,
             r.snaps,
             r.final_shape,
+            if r.stopped_early { ", stopped early" } else { "" },
             r.final_lambda_m,
             axes,
             r.max_inverted_cells,
@@ -1738,7 +1899,7 @@ fn conventions(ctx: &mut Ctx) -> anyhow::Result<()> {
         "mesh",
         json!({"edge": edge, "vertices": mesh.vertices.len(), "seed": SEED,
                "rule": if ctx.quick { "quick: tiny ball, edge 0.6".to_string() }
-                       else { format!("edge_for_vertices(ball, {CONV_VERTICES}), the fig3e mesh") }}),
+                       else { format!("edge_for_vertices(ball, {CONV_VERTICES}): coarser than the paper's ≈ 660 vertices (fig3e) to keep 20 sweeps near 2 minutes on 2 cores") }}),
     );
     ctx.param(
         "material",
@@ -1747,7 +1908,11 @@ fn conventions(ctx: &mut Ctx) -> anyhow::Result<()> {
     ctx.param("sweep", opts_json(&opts));
     ctx.param(
         "onset",
-        format!("first λ_m where |shape − 1| > {ONSET_TOL}, shape the fitted λ or, when triaxial, the largest-deviation axis ratio"),
+        format!("onset_lambda_m: first λ_m where |shape − 1| > {ONSET_TOL}; onset_relative_lambda_m: first λ_m where |shape − shape(λ_m = 1)| > {ONSET_TOL}; shape the fitted λ or, when triaxial, the largest-deviation axis ratio"),
+    );
+    ctx.param(
+        "stop_after_non_converged",
+        format!("a sweep is cut short after {CONV_STOP_AFTER} consecutive non-converged grid points (stopped_early in the table): the mesh has run away and further steps only repeat failing relaxations"),
     );
     ctx.param(
         "fold",
@@ -1794,7 +1959,16 @@ fn conventions(ctx: &mut Ctx) -> anyhow::Result<()> {
     let pb = ctx.progress((jobs.len() * opts.grid().len()) as u64, "convention sweeps");
     let runs = jobs
         .par_iter()
-        .map(|&(i, a)| run_sweep(&mesh, Material::paper(a), specs[i].c, &opts, &pb))
+        .map(|&(i, a)| {
+            run_sweep(
+                &mesh,
+                Material::paper(a),
+                specs[i].c,
+                &opts,
+                &pb,
+                Some(CONV_STOP_AFTER),
+            )
+        })
         .collect::<anyhow::Result<Vec<Run>>>()?;
     pb.finish_and_clear();
     let rows: Vec<ConvRow> = jobs
@@ -1825,7 +1999,7 @@ fn conventions(ctx: &mut Ctx) -> anyhow::Result<()> {
 
     // Markdown table.
     let header = format!(
-        "# Ball-spring sweeps under each convention\n\nWritten by `cargo xtask reproduce conventions`{}. Ball R = 1, {} vertices (seed {SEED}); k_m = 0.013, κ_m = 2.5, B_m = 5·10⁴; λ_m from {} to {} in steps of {} (refined automatically at shape jumps), ‖g‖∞ ≤ {:.0e}. Onset: first λ_m with |shape − 1| > {ONSET_TOL} (shape: fitted λ, or the largest-deviation axis ratio when triaxial). Fold: first λ_m flagged as a snap-through. γ: network surface stress (signed), γ̃_R = γ/(μR) with μ measured on this mesh for the spring-constant convention. Total {total:.0} s.",
+        "# Ball-spring sweeps under each convention\n\nWritten by `cargo xtask reproduce conventions`{}. Ball R = 1, {} vertices (seed {SEED}); k_m = 0.013, κ_m = 2.5, B_m = 5·10⁴; λ_m from {} to {} in steps of {} (refined automatically at shape jumps), ‖g‖∞ ≤ {:.0e}. Onset: first λ_m with |shape − 1| > {ONSET_TOL}, and with |shape − shape at λ_m = 1| > {ONSET_TOL} (the flat bending reference already deforms the passive ball); shape: fitted λ, or the largest-deviation axis ratio when triaxial. A sweep is stopped early after {CONV_STOP_AFTER} consecutive non-converged grid points. Fold: first λ_m flagged as a snap-through. γ: network surface stress (signed), γ̃_R = γ/(μR) with μ measured on this mesh for the spring-constant convention. Total {total:.0} s.",
         if ctx.quick { " --quick" } else { "" },
         mesh.vertices.len(),
         opts.from,
@@ -1846,7 +2020,8 @@ fn conventions(ctx: &mut Ctx) -> anyhow::Result<()> {
         RGBColor(214, 39, 40),
         RGBColor(148, 103, 189),
     ];
-    let base_of = |code: &str| -> String { code.split(" | ").step_by(2).collect::<Vec<_>>().join(" | ") };
+    let base_of =
+        |code: &str| -> String { code.split(" | ").step_by(2).collect::<Vec<_>>().join(" | ") };
     let mut bases: Vec<String> = Vec::new();
     for s in &specs {
         let b = base_of(&s.code);
@@ -1902,21 +2077,26 @@ fn conventions(ctx: &mut Ctx) -> anyhow::Result<()> {
         charts.push(ch);
     }
     let mut key: Vec<(Key, String)> = Vec::new();
-    key.push((
-        Key::Text,
-        "spring constant | surface model:".into(),
-    ));
+    key.push((Key::Text, "spring constant | surface model:".into()));
     for (k, b) in bases.iter().enumerate() {
         key.push((Key::Line(palette[k % palette.len()], false), b.clone()));
     }
+    key.push((Key::Text, "(uniform and r²·undeformed under".into()));
+    key.push((Key::Text, " pre-stress nearly coincide)".into()));
     key.push((Key::Text, String::new()));
     key.push((Key::Text, "bending reference:".into()));
     key.push((Key::Line(BLACK, false), "flat (Eq. DiscreteBending)".into()));
-    key.push((Key::Line(BLACK, true), "rest (θ₀ of the undeformed mesh)".into()));
-    key.push((Key::Text, String::new()));
-    key.push((Key::Mark(Marker::Circle, GREY, true), "triaxial fit (no λ)".into()));
     key.push((
-        Key::Mark(Marker::Circle, RED, true),
+        Key::Line(BLACK, true),
+        "rest (θ₀ of the undeformed mesh)".into(),
+    ));
+    key.push((Key::Text, String::new()));
+    key.push((
+        Key::Mark(Marker::Circle, GREY, true, 4),
+        "triaxial fit (no λ)".into(),
+    ));
+    key.push((
+        Key::Mark(Marker::Circle, RED, true, 5),
         "not converged / inverted cells".into(),
     ));
     key.push((Key::Text, String::new()));
