@@ -12,6 +12,7 @@ pub mod report;
 mod shape;
 mod shape_cylinder;
 mod special;
+mod springs;
 
 /// One measurement: a method at one setting of its accuracy knob.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -62,6 +63,7 @@ pub fn areas() -> Vec<(&'static str, AreaFn)> {
         ("shape", shape::run),
         ("shape", shape_cylinder::run),
         ("mesh", mesh::run),
+        ("springs", springs::run),
     ]
 }
 
