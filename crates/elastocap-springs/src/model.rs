@@ -790,8 +790,11 @@ impl Model {
     }
 }
 
+/// Largest allowed activity λ_m.
+pub(crate) const LAMBDA_M_MAX: f64 = 1.5;
+
 fn check_lambda_m(lambda_m: f64) -> Result<(), Error> {
-    if !(lambda_m > 0.0 && lambda_m <= 1.5) {
+    if !(lambda_m > 0.0 && lambda_m <= LAMBDA_M_MAX) {
         return Err(Error::InvalidParameter {
             name: "lambda_m",
             value: lambda_m,

@@ -125,6 +125,26 @@ impl Reduced {
     }
 }
 
+/// Unknowns from which the numeric factorisation runs on rayon's pool (`parallel` feature).
+/// Below it the supernodes are too small for the threads to pay: on the paper's ball (1992
+/// unknowns) two threads were slower than one; at 9186 and 18456 unknowns they were 1.2–1.25×
+/// faster. faer's parallel LLᵀ splits the dense block updates over output blocks, so the factor
+/// is bitwise the same for every thread count (checked at 18456 unknowns).
+#[cfg(feature = "parallel")]
+const PARALLEL_FACTOR_MIN_DOFS: usize = 4000;
+
+/// Parallelism of the numeric factorisation of an order-`n` matrix.
+fn factor_par(n: usize) -> Par {
+    #[cfg(feature = "parallel")]
+    {
+        if n >= PARALLEL_FACTOR_MIN_DOFS {
+            return Par::rayon(0);
+        }
+    }
+    let _ = n;
+    Par::Seq
+}
+
 /// The sparse factorisation machinery: faer's symbolic Cholesky (fill-reducing AMD ordering and
 /// elimination tree, computed once) plus the numeric factor and workspace it fills.
 struct Factor {
@@ -147,7 +167,7 @@ impl Factor {
         )
         .map_err(|e| la(format!("symbolic Cholesky analysis: {e:?}")))?;
         let req = StackReq::any_of(&[
-            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.factorize_numeric_llt_scratch::<f64>(factor_par(p.n), Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
         ]);
         let mem = MemBuffer::try_new(req)
@@ -175,7 +195,7 @@ impl Factor {
                 a,
                 Side::Lower,
                 LltRegularization::default(),
-                Par::Seq,
+                factor_par(p.n),
                 MemStack::new(&mut self.mem),
                 Default::default(),
             )
@@ -239,6 +259,9 @@ pub struct Newton {
     reduced: Reduced,
     /// `None` only when every dof is fixed.
     factor: Option<Factor>,
+    /// Shift τ of the factorisation held in `factor`; `None` when the last attempt failed (the
+    /// factor then holds no usable matrix) or before the first.
+    factor_shift: Option<f64>,
     h_full: Vec<f64>,
     /// Reduced Hessian values (un-shifted).
     h_red: Vec<f64>,
@@ -318,6 +341,7 @@ impl Newton {
             free,
             reduced,
             factor,
+            factor_shift: None,
             h_full: vec![0.0; pattern.nnz()],
             h_red: vec![0.0; nnz_red],
             h_fac: vec![0.0; nnz_red],
@@ -399,6 +423,7 @@ impl Newton {
         gather(&self.g_full, &self.free, &mut self.g);
         let mut ginf = norm_inf(&self.g);
         let mut tau_prev = 0.0f64;
+        let mut hold = 0u32;
         let stop = if !f.is_finite() || !ginf.is_finite() {
             StopReason::NonFinite
         } else {
@@ -413,14 +438,25 @@ impl Newton {
                     break StopReason::NonFinite;
                 }
                 let sc = self.shift_scale();
-                let mut tau_try = if tau_prev / 10.0 >= sc.tau_min {
+                // Lower the shift tenfold per iteration, except for two iterations after a
+                // lowering failed (each failure costs a factorisation).
+                let mut tau_try = if hold > 0 {
+                    tau_prev
+                } else if tau_prev / 10.0 >= sc.tau_min {
                     tau_prev / 10.0
                 } else {
                     0.0
                 };
+                let lowering = tau_try < tau_prev;
+                hold = hold.saturating_sub(1);
                 let mut accepted = None;
-                for _ in 0..=LINE_SEARCH_RETRIES {
-                    let tau = self.factorize_shifted(tau_try, sc, 0.0, &mut rep.factorizations)?;
+                for attempt in 0..=LINE_SEARCH_RETRIES {
+                    let before = rep.factorizations;
+                    let tau =
+                        self.factorize_shifted(tau_try, sc, tau_prev, &mut rep.factorizations)?;
+                    if attempt == 0 && lowering && rep.factorizations - before > 1 {
+                        hold = 2;
+                    }
                     let Some(factor) = self.factor.as_mut() else {
                         // No free dofs: ginf = 0 and we stopped above.
                         break;
@@ -520,8 +556,10 @@ impl Newton {
             }
             *count += 1;
             if factor.factorize(&self.reduced.pattern, &self.h_fac) {
+                self.factor_shift = Some(tau);
                 return Ok(tau);
             }
+            self.factor_shift = None;
             tau = if tau == 0.0 {
                 sc.tau_first.max(hint)
             } else {
@@ -593,6 +631,77 @@ impl Newton {
         Step::Failed
     }
 
+    /// Factorises the reduced Hessian at `x` — unshifted when it is positive definite, else
+    /// with the first shift τ that succeeds (from τ_first upwards, as in [`Newton::minimize`])
+    /// — and returns that shift (0 without free dofs). The factor stays for
+    /// [`Newton::solve_factored`] and [`Newton::lowest_eigenvalue_at`] until the next
+    /// `minimize` or `factorize_at`.
+    ///
+    /// Errors: `x` of the wrong length or not finite, a Hessian that is not finite
+    /// ([`Error::InvalidInput`]), or no shift that can be factorised ([`Error::LinearAlgebra`]).
+    pub fn factorize_at(&mut self, obj: &impl Objective, x: &[f64]) -> Result<f64, Error> {
+        check_x(x, self.pattern.n)?;
+        if self.free.is_empty() {
+            return Ok(0.0);
+        }
+        if !self.eval_hessian(obj, x) {
+            self.factor_shift = None;
+            return Err(Error::InvalidInput {
+                what: "the Hessian at x is not finite".into(),
+            });
+        }
+        let sc = self.shift_scale();
+        let mut count = 0;
+        self.factorize_shifted(0.0, sc, 0.0, &mut count)
+    }
+
+    /// The lowest eigenvalue of the reduced Hessian at `x` (the estimate described on
+    /// [`Newton`]), for a point reached some other way than by [`Newton::minimize`] with the
+    /// option on — a continuation asks for it only at the states it accepts. Leaves the
+    /// factorisation of [`Newton::factorize_at`] behind. `None` without free dofs or when the
+    /// iteration breaks down.
+    ///
+    /// Errors: as [`Newton::factorize_at`].
+    pub fn lowest_eigenvalue_at(
+        &mut self,
+        obj: &impl Objective,
+        x: &[f64],
+    ) -> Result<Option<f64>, Error> {
+        self.factorize_at(obj, x)?;
+        Ok(self.lanczos_lowest())
+    }
+
+    /// Shift τ of the factorisation the solver holds now (0 = the Hessian itself, positive
+    /// definite); `None` before the first or after a failed one.
+    pub fn factor_shift(&self) -> Option<f64> {
+        if self.free.is_empty() {
+            return Some(0.0);
+        }
+        self.factor_shift
+    }
+
+    /// Solves H y = `rhs` on the free dofs with the factorisation left by the last
+    /// factorisation (a Newton step or [`Newton::factorize_at`]), provided it was not shifted:
+    /// `rhs` (full length) is overwritten with y, zero on the fixed dofs. Returns `false`, leaving
+    /// `rhs` unchanged, when there is no unshifted factorisation (the Hessian there was not
+    /// positive definite) or `rhs` has the wrong length.
+    pub fn solve_factored(&mut self, rhs: &mut [f64]) -> bool {
+        if rhs.len() != self.pattern.n || self.factor_shift != Some(0.0) {
+            return false;
+        }
+        let Some(factor) = self.factor.as_mut() else {
+            rhs.fill(0.0);
+            return true;
+        };
+        let mut y: Vec<f64> = self.free.iter().map(|&i| rhs[i]).collect();
+        factor.solve(&mut y);
+        rhs.fill(0.0);
+        for (&i, v) in self.free.iter().zip(y) {
+            rhs[i] = v;
+        }
+        true
+    }
+
     /// The lowest-eigenvalue estimate described on [`Newton`].
     fn lowest_eigenvalue(
         &mut self,
@@ -607,6 +716,16 @@ impl Newton {
         }
         let sc = self.shift_scale();
         self.factorize_shifted(0.0, sc, hint, count).ok()?;
+        self.lanczos_lowest()
+    }
+
+    /// Lanczos on the inverse of the factorised H + τI (`h_red` holding H): the Rayleigh
+    /// quotient with H of the Ritz vector for the eigenvalue nearest −τ.
+    fn lanczos_lowest(&mut self) -> Option<f64> {
+        let n = self.free.len();
+        if n == 0 || self.factor_shift.is_none() {
+            return None;
+        }
         let factor = self.factor.as_mut()?;
         let m = LANCZOS_STEPS.min(n);
         // Deterministic, structure-free start vector (splitmix64 hash of the index).
@@ -628,6 +747,7 @@ impl Newton {
         let mut alphas: Vec<f64> = Vec::with_capacity(m);
         let mut betas: Vec<f64> = Vec::with_capacity(m);
         let mut ritz: Option<DVecRitz> = None;
+        let mut theta_prev = f64::NAN;
         for j in 0..m {
             let mut w = basis[j].clone();
             factor.solve(&mut w);
@@ -650,7 +770,12 @@ impl Newton {
             let resid = b * r.s.last().copied().unwrap_or(0.0).abs();
             ritz = Some(r);
             let breakdown = b.is_nan() || b <= 1e-14 * theta.abs();
-            if breakdown || resid <= 1e-13 * theta.abs() || j + 1 == m {
+            // The Ritz value converges quadratically in the residual; a change below 1e-9 of
+            // it between two steps leaves it (and so the eigenvalue 1/θ − τ) far more accurate
+            // than the stability test needs.
+            let settled = (theta - theta_prev).abs() <= 1e-9 * theta.abs();
+            theta_prev = theta;
+            if breakdown || settled || resid <= 1e-13 * theta.abs() || j + 1 == m {
                 break;
             }
             w.iter_mut().for_each(|wi| *wi /= b);
@@ -841,8 +966,9 @@ mod tests {
         eprintln!("double well: {rep:?}");
         assert!(rep.converged, "{rep:?}");
         assert!(rep.max_shift > 1.0);
-        // The shift decays by 10× per iteration once the Hessian is positive definite.
-        assert!(rep.final_shift < 1e-6);
+        // The shift decays (tenfold per iteration, held for two iterations after a lowering
+        // that failed) once the Hessian is positive definite.
+        assert!(rep.final_shift < 1e-6 * rep.max_shift, "{rep:?}");
         for &xi in &x {
             assert!((xi.abs() - 1.0).abs() <= 1e-8, "{xi}");
         }
@@ -997,6 +1123,48 @@ mod tests {
         let est = rep.lowest_eigenvalue.unwrap();
         eprintln!("indefinite λ_min est {est:e} exact {:e}", lam(1) - sigma);
         assert!((est - (lam(1) - sigma)).abs() <= 1e-8);
+    }
+
+    #[test]
+    fn factorize_at_solves_with_the_hessian_and_reports_its_shift() {
+        let n = 40;
+        let pi = std::f64::consts::PI;
+        let lam = |k: usize| 2.0 - 2.0 * (k as f64 * pi / (n + 1) as f64).cos();
+        let obj = tridiagonal_quadratic(n, 0.0);
+        let mut newton = Newton::new(&obj, opts(1e-10)).unwrap();
+        let x = vec![0.3; n];
+        let b0: Vec<f64> = (0..n).map(|i| (0.7 * i as f64).sin()).collect();
+        // Nothing factorised yet: no solve.
+        let mut b = b0.clone();
+        assert!(!newton.solve_factored(&mut b));
+        assert_eq!(b, b0);
+        assert!(newton.factor_shift().is_none());
+        assert_eq!(newton.factorize_at(&obj, &x).unwrap(), 0.0);
+        assert_eq!(newton.factor_shift(), Some(0.0));
+        assert!(newton.solve_factored(&mut b));
+        // A y = b0 with A = tridiag(−1, 2, −1).
+        for i in 0..n {
+            let left = if i > 0 { b[i - 1] } else { 0.0 };
+            let right = if i + 1 < n { b[i + 1] } else { 0.0 };
+            let r = 2.0 * b[i] - left - right - b0[i];
+            assert!(r.abs() <= 1e-12, "residual {r} at {i}");
+        }
+        let est = newton.lowest_eigenvalue_at(&obj, &x).unwrap().unwrap();
+        assert!((est - lam(1)).abs() <= 1e-8, "{est} vs {}", lam(1));
+        // Shifted between λ1 and λ2: factorised only with τ > 0, so no solve with H.
+        let sigma = 0.5 * (lam(1) + lam(2));
+        let obj = tridiagonal_quadratic(n, sigma);
+        let mut newton = Newton::new(&obj, opts(1e-10)).unwrap();
+        let tau = newton.factorize_at(&obj, &x).unwrap();
+        assert!(tau > 0.0);
+        let mut b = b0.clone();
+        assert!(!newton.solve_factored(&mut b));
+        assert_eq!(b, b0);
+        let est = newton.lowest_eigenvalue_at(&obj, &x).unwrap().unwrap();
+        assert!((est - (lam(1) - sigma)).abs() <= 1e-8, "{est}");
+        // Bad input is an error, not a panic.
+        assert!(newton.factorize_at(&obj, &[f64::NAN; 40]).is_err());
+        assert!(newton.factorize_at(&obj, &[0.0; 3]).is_err());
     }
 
     #[test]

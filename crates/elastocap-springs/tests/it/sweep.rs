@@ -77,21 +77,56 @@ fn a_sweep_to_lambda_m_0_3_converges_at_every_step_through_the_shape_change() {
         !recs[0].snap_through,
         "the first step has no previous shape to jump from"
     );
-    // On this mesh the ball elongates steeply but continuously between λ_m = 0.4 and 0.35 (the
-    // jump halves with the sub-step: 1.88, 0.89, 0.18 over 0.05, 0.025, 0.0125), so it is not
-    // called a snap-through; the 664-vertex ball's fold is checked by the regression
-    // `springs.fitted_kappa_r`. Measured: long axis 1.33 at 0.4, 3.56 at 0.35, 4.46 at 0.3.
+    // On this mesh the ball elongates steeply from λ_m ≈ 0.4 and snaps between 0.375 and 0.35
+    // (small folds: at a finer resolution the long axis jumps by ~0.3 within 1e-4 of λ_m).
+    // Measured: long axis 1.33 at 0.4, 3.56 at 0.35, 4.46 at 0.3.
     let axes = |r: &elastocap_springs::sweep::StepRecord| r.fit.as_ref().unwrap().semi_axes;
     let series: Vec<_> = recs
         .iter()
-        .map(|r| (r.lambda_m, r.snap_through, r.substeps, axes(r)))
+        .map(|r| (r.lambda_m, r.snap_through, r.fold, r.substeps, axes(r)))
         .collect();
     let at = |l: f64| recs.iter().find(|r| (r.lambda_m - l).abs() < 1e-9).unwrap();
-    assert!(recs.iter().all(|r| !r.snap_through), "{series:?}");
     assert!(axes(at(0.45))[2] < 1.2, "{series:?}");
     assert!(axes(at(0.35))[2] > 2.0 * axes(at(0.4))[2], "{series:?}");
     // Refinement resolved the fast change: more than one relaxation in those steps.
     assert!(at(0.35).substeps > 1, "{series:?}");
+    let snaps: Vec<_> = recs.iter().filter(|r| r.snap_through).collect();
+    assert!(!snaps.is_empty(), "{series:?}");
+    let (hi, lo) = snaps[0].fold.unwrap();
+    assert!(hi > lo && hi - lo <= 0.05 / 8.0 + 1e-12, "{series:?}");
+    assert!(lo >= 0.35 && hi <= 0.4, "{series:?}");
+
+    // The same branch at 1/50 of the step: its first fold lies in the coarse bracket (of width
+    // at most 1e-3/8), and the long axis jumps by more than 0.1 over the 1e-3 grid step that
+    // holds it (a rate above 100, against the smooth branch's 20–60 per unit λ_m).
+    let mut fine_model = Model::new(&mesh, Material::paper(0.4), r2(), 1.0).unwrap();
+    let mut y = fine_model.rest_positions().to_vec();
+    let to_04 = SweepOptions {
+        to: 0.4,
+        ..opts.clone()
+    };
+    sweep(&mut fine_model, &mut y, &to_04, |_, _| Ok(())).unwrap();
+    let fine = SweepOptions {
+        from: 0.4,
+        to: 0.35,
+        step: 0.001,
+        min_step: 0.001 / 16.0,
+        stop_after_snap: true,
+        ..Default::default()
+    };
+    let frecs = sweep(&mut fine_model, &mut y, &fine, |_, _| Ok(())).unwrap();
+    let k = frecs
+        .iter()
+        .position(|r| r.snap_through)
+        .expect("a fine fold");
+    let (fh, fl) = frecs[k].fold.unwrap();
+    assert!(fh - fl <= 0.001 / 8.0 + 1e-12);
+    assert!(
+        fl >= lo - 1e-12 && fh <= hi + 1e-12,
+        "fine fold {fh}..{fl} outside {hi}..{lo}"
+    );
+    let jump = axes(&frecs[k])[2] - axes(&frecs[k - 1])[2];
+    assert!(jump > 0.1, "long-axis jump across the fine fold: {jump}");
     let end = recs.last().unwrap();
     assert!(axes(end)[2] / axes(end)[0] > 3.0, "{series:?}");
     assert!((model.lambda_m() - 0.3).abs() < 1e-12);
