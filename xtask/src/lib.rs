@@ -58,7 +58,8 @@ enum Cmd {
     },
     /// Error against run time for every method with an accuracy knob; writes docs/error-vs-runtime.md.
     Bench {
-        /// Only these areas (special, dispersion, shape, mesh).
+        /// Only these areas (special, dispersion, shape, mesh, springs); the saved report keeps
+        /// the other areas' rows.
         areas: Vec<String>,
         /// Fewer repetitions and smaller problems.
         #[arg(long)]
@@ -278,7 +279,27 @@ fn bench_main(areas: &[String], quick: bool, python: bool, report: &Path) -> any
         eprintln!("bench {name}");
         rows.extend(run(&opts).with_context(|| format!("bench area {name}"))?);
     }
-    bench::report::write(&rows, report, &bench::report::Meta::now(quick))?;
+    let mut meta = bench::report::Meta::now(quick);
+    // Benching some areas only keeps the other areas' rows of the saved report.
+    if !areas.is_empty() && report.with_extension("json").exists() {
+        let (old, old_meta) = bench::report::read(report)?;
+        let mut kept_areas: Vec<(String, Option<String>)> = Vec::new();
+        for r in old {
+            if !areas.contains(&r.area) {
+                if !kept_areas.iter().any(|(a, _)| *a == r.area) {
+                    let commit = old_meta
+                        .kept
+                        .iter()
+                        .find(|(a, _)| *a == r.area)
+                        .map_or(old_meta.commit.clone(), |(_, c)| c.clone());
+                    kept_areas.push((r.area.clone(), commit));
+                }
+                rows.push(r);
+            }
+        }
+        meta.kept = kept_areas;
+    }
+    bench::report::write(&rows, report, &meta)?;
     println!("wrote {} rows to {}", rows.len(), report.display());
     Ok(())
 }

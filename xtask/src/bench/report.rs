@@ -17,6 +17,10 @@ pub struct Meta {
     pub quick: bool,
     /// Cores available.
     pub cores: usize,
+    /// Areas whose rows were kept from an earlier run (a bench of some areas only), each with
+    /// the commit it was measured at.
+    #[serde(default)]
+    pub kept: Vec<(String, Option<String>)>,
 }
 
 impl Meta {
@@ -31,6 +35,7 @@ impl Meta {
             dirty,
             quick,
             cores,
+            kept: Vec::new(),
         }
     }
 }
@@ -72,6 +77,18 @@ pub fn write(rows: &[Row], report: &Path, meta: &Meta) -> anyhow::Result<()> {
         },
         meta.cores,
     )?;
+    if !meta.kept.is_empty() {
+        let kept: Vec<String> = meta
+            .kept
+            .iter()
+            .map(|(a, c)| format!("{a} (commit {})", c.as_deref().unwrap_or("unknown")))
+            .collect();
+        writeln!(
+            md,
+            "Rows kept from earlier runs, not re-measured here: {}.\n",
+            kept.join(", ")
+        )?;
+    }
     let mut by_area: BTreeMap<&str, Vec<&Row>> = BTreeMap::new();
     for r in rows {
         by_area.entry(r.area.as_str()).or_default().push(r);
