@@ -23,6 +23,7 @@ pub struct Ctx {
     files: Vec<PathBuf>,
     started: Instant,
     show_progress: bool,
+    cache_key: Option<String>,
 }
 
 impl Ctx {
@@ -45,6 +46,7 @@ impl Ctx {
             files: Vec::new(),
             started: Instant::now(),
             show_progress,
+            cache_key: None,
         }
     }
 
@@ -92,6 +94,11 @@ impl Ctx {
         pb
     }
 
+    /// Records the cache key of this run (written to the sidecar; see [`crate::cache`]).
+    pub fn set_cache_key(&mut self, key: String) {
+        self.cache_key = Some(key);
+    }
+
     /// Files written so far.
     pub fn files(&self) -> &[PathBuf] {
         &self.files
@@ -117,6 +124,7 @@ impl Ctx {
             "git_commit": commit,
             "git_dirty": dirty,
             "runtime_seconds": seconds,
+            "cache_key": self.cache_key,
             "files": files,
             "data": self.data,
         });

@@ -6,14 +6,17 @@
 #![warn(missing_docs)]
 
 pub mod bench;
+pub mod browser;
+pub mod cache;
 pub mod ctx;
+pub mod gallery;
 pub mod plot;
+pub mod reproduce;
 pub mod scenes;
 pub mod tidy;
 
 use anyhow::{Context, bail};
 use clap::{Parser, Subcommand};
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -29,7 +32,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Regenerate figures of the paper (data JSON + SVG + PNG). All scenes when none is named.
+    /// Regenerate figures of the paper (data JSON + SVG + PNG) and the gallery
+    /// (<out>/index.html). All scenes when none is named; scenes whose inputs did not change
+    /// since their last run are reused.
     Reproduce {
         /// Scene names (see `cargo xtask list`), or `all`.
         scenes: Vec<String>,
@@ -42,6 +47,22 @@ enum Cmd {
         /// Do not draw progress bars.
         #[arg(long)]
         no_progress: bool,
+        /// Recompute every selected scene, even when its cached outputs are current.
+        #[arg(long)]
+        force: bool,
+        /// Scenes run at once (default: the cores available); 1 shows progress bars.
+        #[arg(long)]
+        jobs: Option<usize>,
+    },
+    /// Load a gallery (<dir>/index.html) in headless Chromium: every image must load with a
+    /// non-zero size and no error event may occur; saves a screenshot.
+    CheckGallery {
+        /// The folder `reproduce` wrote.
+        #[arg(default_value = "out")]
+        dir: PathBuf,
+        /// Where the screenshot goes (default <dir>/gallery-screenshot.png).
+        #[arg(long)]
+        screenshot: Option<PathBuf>,
     },
     /// List the scenes and the paper figure each reproduces.
     List,
@@ -91,7 +112,30 @@ pub fn run_cli() -> anyhow::Result<()> {
             quick,
             out,
             no_progress,
-        } => reproduce(&scenes, quick, &out, !no_progress),
+            force,
+            jobs,
+        } => reproduce::run(
+            &reproduce::Opts {
+                names: scenes,
+                quick,
+                out,
+                progress: !no_progress,
+                force,
+                jobs,
+            },
+            &workspace_root(),
+        )
+        .map(|_| ()),
+        Cmd::CheckGallery { dir, screenshot } => {
+            let shot = screenshot.unwrap_or_else(|| dir.join("gallery-screenshot.png"));
+            let r = browser::check_gallery(&dir.join("index.html"), &shot)?;
+            println!(
+                "gallery ok: {} images loaded, no errors; screenshot {}",
+                r.images,
+                shot.display()
+            );
+            Ok(())
+        }
         Cmd::List => {
             let all = scenes::all();
             let wn = all.iter().map(|s| s.name.len()).max().unwrap_or(5).max(5);
@@ -104,6 +148,10 @@ pub fn run_cli() -> anyhow::Result<()> {
             println!("{:<wn$} {:<wf$} about", "scene", "figure");
             for s in all {
                 println!("{:<wn$} {:<wf$} {}", s.name, s.figure, s.about);
+            }
+            println!("\nnot reproduced (no data or computed shape):");
+            for (panel, why) in scenes::SCHEMATIC {
+                println!("  {panel:<24} {why}");
             }
             Ok(())
         }
@@ -139,74 +187,6 @@ fn workspace_root() -> PathBuf {
         .parent()
         .map(Path::to_path_buf)
         .unwrap_or_else(|| PathBuf::from("."))
-}
-
-fn reproduce(names: &[String], quick: bool, out: &Path, progress: bool) -> anyhow::Result<()> {
-    let all = scenes::all();
-    let selected: Vec<&scenes::Scene> = if names.is_empty() || names.iter().any(|n| n == "all") {
-        all.iter().collect()
-    } else {
-        let mut v = Vec::new();
-        for n in names {
-            match all.iter().find(|s| s.name == n) {
-                Some(s) => v.push(s),
-                None => {
-                    let valid: Vec<&str> = all.iter().map(|s| s.name).collect();
-                    bail!(
-                        "unknown scene `{n}`; valid scenes: {} (or `all`)",
-                        valid.join(", ")
-                    );
-                }
-            }
-        }
-        v
-    };
-    if selected.is_empty() {
-        bail!("no scenes are registered yet");
-    }
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    let progress = progress && std::io::stderr().is_terminal();
-    let mut summary = Vec::new();
-    let mut failures = 0;
-    for s in selected {
-        eprintln!(
-            "scene {} ({}){}",
-            s.name,
-            s.figure,
-            if quick { " [quick]" } else { "" }
-        );
-        let mut ctx = ctx::Ctx::new(s.name, s.figure, quick, out, progress);
-        let result = (s.run)(&mut ctx).and_then(|()| ctx.finish());
-        match result {
-            Ok(secs) => summary.push((
-                s.name,
-                s.figure,
-                format!("{secs:.3} s"),
-                ctx.files().to_vec(),
-            )),
-            Err(e) => {
-                failures += 1;
-                eprintln!("  scene {} failed: {e:#}", s.name);
-                summary.push((s.name, s.figure, "FAILED".into(), ctx.files().to_vec()));
-            }
-        }
-    }
-    let wn = summary.iter().map(|s| s.0.len()).max().unwrap_or(5).max(5);
-    let wf = summary
-        .iter()
-        .map(|s| s.1.chars().count())
-        .max()
-        .unwrap_or(6)
-        .max(6);
-    println!("\n{:<wn$} {:<wf$} {:>10}  files", "scene", "figure", "time");
-    for (name, fig, time, files) in &summary {
-        let files: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
-        println!("{name:<wn$} {fig:<wf$} {time:>10}  {}", files.join(" "));
-    }
-    if failures > 0 {
-        bail!("{failures} scene(s) failed");
-    }
-    Ok(())
 }
 
 fn regress(filters: &[String], json: bool, bless: bool) -> anyhow::Result<()> {
@@ -331,5 +311,16 @@ fn ci() -> anyhow::Result<()> {
     }
     tidy::run()?;
     regress(&[], false, false)?;
-    reproduce(&[], true, Path::new("out/quick"), false)
+    reproduce::run(
+        &reproduce::Opts {
+            names: Vec::new(),
+            quick: true,
+            out: PathBuf::from("out/quick"),
+            progress: false,
+            force: false,
+            jobs: None,
+        },
+        &workspace_root(),
+    )
+    .map(|_| ())
 }
