@@ -154,6 +154,8 @@ pub enum Legend {
     LowerRight,
     /// Lower left.
     LowerLeft,
+    /// To the right of the plot, outside the axes (for plots with no free corner).
+    Outside,
 }
 
 /// One panel.
@@ -279,7 +281,18 @@ impl Draw for Chart {
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<()> {
         init_font();
         let ((x0, x1), (y0, y1)) = self.ranges();
-        let mut chart = ChartBuilder::on(area)
+        let has_legend = self.series.iter().any(|s| s.label.is_some())
+            || self.cells.as_ref().is_some_and(|c| !c.legend.is_empty());
+        let outside = has_legend && self.legend == Legend::Outside;
+        let (plot_area, key_area) = if outside {
+            let w = area.dim_in_pixel().0;
+            let key_w = (f64::from(w) * 0.3).clamp(150.0, 260.0) as u32;
+            let (a, b) = area.split_horizontally(w.saturating_sub(key_w));
+            (a, Some(b))
+        } else {
+            (area.clone(), None)
+        };
+        let mut chart = ChartBuilder::on(&plot_area)
             .caption(&self.title, (FAMILY, 20))
             .margin(12)
             .x_label_area_size(45)
@@ -408,9 +421,9 @@ impl Draw for Chart {
             }
         }
 
-        let has_legend = self.series.iter().any(|s| s.label.is_some())
-            || self.cells.as_ref().is_some_and(|c| !c.legend.is_empty());
-        if has_legend && self.legend != Legend::None {
+        if let Some(key) = key_area {
+            self.draw_outside_legend(&key)?;
+        } else if has_legend && self.legend != Legend::None {
             let pos = match self.legend {
                 Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
                 Legend::LowerRight => SeriesLabelPosition::LowerRight,
@@ -425,6 +438,51 @@ impl Draw for Chart {
                 .border_style(BLACK.mix(0.4))
                 .draw()
                 .map_err(pe)?;
+        }
+        Ok(())
+    }
+}
+
+impl Chart {
+    /// The legend of [`Legend::Outside`]: cell-map entries (squares), then labelled series
+    /// (their line, dashes or dot), top-aligned with the plot, in the area right of it.
+    fn draw_outside_legend<DB: DrawingBackend>(&self, key: &DrawingArea<DB, Shift>) -> Result<()> {
+        let font = (FAMILY, 14).into_font().color(&BLACK);
+        let mut y = 52;
+        let row = 21;
+        if let Some(c) = &self.cells {
+            for (name, col) in &c.legend {
+                key.draw(&Rectangle::new([(6, y - 6), (22, y + 6)], col.filled()))
+                    .map_err(pe)?;
+                key.draw(&Text::new(name.clone(), (30, y - 8), font.clone()))
+                    .map_err(pe)?;
+                y += row;
+            }
+        }
+        for s in &self.series {
+            let Some(label) = &s.label else { continue };
+            let c = s.color;
+            match s.style {
+                Style::Points => {
+                    key.draw(&Circle::new((14, y), 4, c.filled())).map_err(pe)?;
+                }
+                Style::Dashed => {
+                    for x in [4, 14] {
+                        key.draw(&PathElement::new(
+                            vec![(x, y), (x + 7, y)],
+                            c.stroke_width(3),
+                        ))
+                        .map_err(pe)?;
+                    }
+                }
+                _ => {
+                    key.draw(&PathElement::new(vec![(4, y), (24, y)], c.stroke_width(3)))
+                        .map_err(pe)?;
+                }
+            }
+            key.draw(&Text::new(label.clone(), (30, y - 8), font.clone()))
+                .map_err(pe)?;
+            y += row;
         }
         Ok(())
     }

@@ -133,7 +133,9 @@ fn fig2b(ctx: &mut Ctx) -> anyhow::Result<()> {
         colors,
         legend,
     });
-    chart.legend = Legend::LowerRight;
+    // Every corner of this plot holds data (the coloured modes, the threshold), so the key goes
+    // beside it.
+    chart.legend = Legend::Outside;
     let line: Vec<(f64, f64)> = data.iter().map(|&(k, _, g)| (k, -g)).collect();
     chart = chart.with(Series::line("threshold |γ̃_c|", line, RGBColor(0, 0, 0)));
     // the three points of Fig. 2c
@@ -152,7 +154,17 @@ fn fig2b(ctx: &mut Ctx) -> anyhow::Result<()> {
             RGBColor(255, 255, 255),
         );
     }
-    plot::save(ctx, "", 1, 1, &[chart])?;
+    // Wider than a standard panel: the key sits beside the plot.
+    plot::save_custom(
+        ctx,
+        "",
+        (800, 440),
+        &plot::Grid {
+            rows: 1,
+            cols: 1,
+            charts: &[chart],
+        },
+    )?;
     fig2b_modes(ctx)
 }
 

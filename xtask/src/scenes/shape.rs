@@ -323,7 +323,10 @@ fn fig3b(ctx: &mut Ctx) -> anyhow::Result<()> {
     )?;
     ctx.data("diagram", d.data);
     ctx.data("zoom", z.data);
-    plot::save(ctx, "", 1, 2, &[d.chart, z.chart])
+    // In the zoom the lines reach every corner: the key goes beside the plot.
+    let mut zc = z.chart;
+    zc.legend = Legend::Outside;
+    plot::save(ctx, "", 1, 2, &[d.chart, zc])
 }
 
 /// The three arrows of Fig. 3b/3c: (α̃, γ̃ start, γ̃ end) crossing the sphere–pancake,
@@ -687,7 +690,13 @@ fn fig_gent(ctx: &mut Ctx) -> anyhow::Result<()> {
             None,
         )?;
         data.insert(tag.into(), d.data);
-        charts.push(d.chart);
+        let mut c = d.chart;
+        // Above κ̃_R* the worm–pancake line comes down from the upper-left corner; the lower
+        // right is uniform sphere.
+        if k > 0.625 {
+            c.legend = Legend::LowerRight;
+        }
+        charts.push(c);
     }
     ctx.data("diagrams", data);
     plot::save(ctx, "", 2, 2, &charts)

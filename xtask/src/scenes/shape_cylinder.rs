@@ -126,7 +126,8 @@ fn fig1f(ctx: &mut Ctx) -> anyhow::Result<()> {
         Axis::log("R / (c·l_γ)"),
         Axis::log("p − 1/4"),
     );
-    c.legend = Legend::UpperLeft;
+    // The curves climb to the 3/4 plateau along the top; the lower right is empty.
+    c.legend = Legend::LowerRight;
     let tops = log_space(1e-4, 1e4, if ctx.quick { 9 } else { 41 });
     let mut windows = Vec::new();
     let variants = [
