@@ -98,7 +98,8 @@ enum Cmd {
     },
     /// Check the workspace's structural rules (dependency direction, no plotting in libraries).
     Tidy,
-    /// fmt, clippy, test, doc, tidy, regress and reproduce --quick in one go.
+    /// Run `.ci/run` (fmt, clippy, tests, docs, tidy, regress, reproduce --quick, the
+    /// gallery in a browser) without installing anything.
     Ci,
 }
 
@@ -285,42 +286,15 @@ fn bench_main(areas: &[String], quick: bool, python: bool, report: &Path) -> any
 }
 
 fn ci() -> anyhow::Result<()> {
-    let steps: &[&[&str]] = &[
-        &["fmt", "--all", "--check"],
-        &[
-            "clippy",
-            "--workspace",
-            "--all-targets",
-            "--",
-            "-D",
-            "warnings",
-        ],
-        &["test", "--workspace"],
-        &["doc", "--workspace", "--no-deps"],
-    ];
-    for args in steps {
-        eprintln!("$ cargo {}", args.join(" "));
-        let mut cmd = Command::new(env!("CARGO"));
-        if args[0] == "doc" {
-            cmd.env("RUSTDOCFLAGS", "-D warnings");
-        }
-        let status = cmd.args(*args).status()?;
-        if !status.success() {
-            bail!("cargo {} failed", args.join(" "));
-        }
+    // `.ci/run` is the one definition of CI; locally it installs nothing.
+    let script = workspace_root().join(".ci/run");
+    let status = Command::new("bash")
+        .arg(&script)
+        .env("ELASTOCAP_CI_LOCAL", "1")
+        .status()
+        .with_context(|| format!("cannot run {}", script.display()))?;
+    if !status.success() {
+        bail!("{} failed ({status})", script.display());
     }
-    tidy::run()?;
-    regress(&[], false, false)?;
-    reproduce::run(
-        &reproduce::Opts {
-            names: Vec::new(),
-            quick: true,
-            out: PathBuf::from("out/quick"),
-            progress: false,
-            force: false,
-            jobs: None,
-        },
-        &workspace_root(),
-    )
-    .map(|_| ())
+    Ok(())
 }
