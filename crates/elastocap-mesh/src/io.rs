@@ -459,7 +459,9 @@ fn parse_vtu(text: &str, path: &Path) -> Result<TetMesh, Error> {
         ));
     }
     let mut tk = Tokens::new(points.body, points.body_line, path);
-    let mut vertices = Vec::with_capacity(np);
+    // Reserve no more than the array's text can hold (three numbers need at least six bytes):
+    // a hostile NumberOfPoints must not allocate before the data is there.
+    let mut vertices = Vec::with_capacity(np.min(points.body.len() / 6 + 1));
     for _ in 0..np {
         vertices.push([
             tk.f64("x coordinate")?,
@@ -565,13 +567,15 @@ fn parse_msh(text: &str, path: &Path) -> Result<TetMesh, Error> {
                 let blocks = tk.u64("number of entity blocks")?;
                 let total = tk.u64("number of nodes")?;
                 let _ = (tk.u64("min node tag")?, tk.u64("max node tag")?);
-                nodes.reserve(total.min(10_000_000) as usize);
+                // Never more than the text can hold (a node takes at least eight bytes): a
+                // hostile count must not allocate before the data is there.
+                nodes.reserve(total.min(text.len() as u64 / 8 + 1) as usize);
                 for _ in 0..blocks {
                     let dim = tk.u64("entity dimension")?;
                     let _tag = tk.u64("entity tag")?;
                     let parametric = tk.u64("parametric flag")?;
                     let n = tk.u64("nodes in block")? as usize;
-                    let mut tags = Vec::with_capacity(n.min(10_000_000));
+                    let mut tags = Vec::with_capacity(n.min(text.len() / 2 + 1));
                     for _ in 0..n {
                         tags.push(tk.u64("node tag")?);
                     }

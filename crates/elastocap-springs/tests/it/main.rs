@@ -1,6 +1,7 @@
 //! Integration tests of elastocap-springs: the model's derivatives and symmetries, the solver on
 //! the real model, the continuation and the stiff and extreme cases.
 
+mod determinism;
 mod model;
 mod stiff;
 mod sweep;
