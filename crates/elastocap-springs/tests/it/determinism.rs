@@ -7,7 +7,10 @@
 use elastocap_springs::sweep::{SweepOptions, sweep};
 use elastocap_springs::{Conventions, Material, Model, Objective, SpringConstant};
 
-fn run() -> (Vec<u64>, Vec<u64>) {
+/// Final coordinates and per-step report numbers, as bit patterns.
+type Bits = (Vec<u64>, Vec<u64>);
+
+fn run() -> Bits {
     let mesh = elastocap_mesh::ball(1.0, 0.17, 5).unwrap();
     let c = Conventions {
         spring_constant: SpringConstant::RestLengthSquared,
@@ -39,7 +42,7 @@ fn run() -> (Vec<u64>, Vec<u64>) {
 
 #[test]
 fn a_sweep_is_bitwise_the_same_on_1_2_and_8_threads() {
-    let results: Vec<(usize, (Vec<u64>, Vec<u64>))> = [1usize, 2, 8]
+    let results: Vec<(usize, Bits)> = [1usize, 2, 8]
         .iter()
         .map(|&t| {
             let pool = rayon::ThreadPoolBuilder::new()
