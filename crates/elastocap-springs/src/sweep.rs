@@ -212,10 +212,41 @@ pub fn sweep(
     model: &mut Model,
     x: &mut [f64],
     opts: &SweepOptions,
+    on_step: impl FnMut(&StepRecord, &[f64]) -> Result<(), Error>,
+) -> Result<Vec<StepRecord>, Error> {
+    sweep_from(model, x, opts, 0, on_step)
+}
+
+/// [`sweep`] from grid index `start` (0 ≤ `start` ≤ the grid's length; at the length nothing
+/// is left to do), x the state after grid step `start − 1`: resumes an interrupted sweep.
+///
+/// The only state a sweep carries from one grid step to the next is x, the previous grid λ_m
+/// (a function of the grid) and the fitted shape of x (a function of x), so a sweep resumed
+/// from the x of step k − 1, saved bit for bit, repeats the uninterrupted sweep's steps k, ...
+/// exactly, given the same gauge: pass the uninterrupted run's `opts.newton.fixed` (for a
+/// sweep that began at the rest positions, [`Model::gauge_dofs`] of
+/// [`Model::rest_positions`]). When `fixed` is empty, the gauge is chosen from x itself, as in
+/// [`sweep`]. The records' `index` is the grid index.
+pub fn sweep_from(
+    model: &mut Model,
+    x: &mut [f64],
+    opts: &SweepOptions,
+    start: usize,
     mut on_step: impl FnMut(&StepRecord, &[f64]) -> Result<(), Error>,
 ) -> Result<Vec<StepRecord>, Error> {
     opts.validate()?;
     let grid = opts.grid();
+    if start > grid.len() {
+        return Err(Error::InvalidInput {
+            what: format!(
+                "sweep start index {start} beyond the grid of {} points",
+                grid.len()
+            ),
+        });
+    }
+    if start == grid.len() {
+        return Ok(Vec::new());
+    }
     let mut nopts = opts.newton.clone();
     if nopts.fixed.is_empty() {
         nopts.fixed = model.gauge_dofs(x)?;
@@ -223,10 +254,14 @@ pub fn sweep(
     model.set_lambda_m(grid[0].0)?;
     let mut newton = Newton::new(model, nopts)?;
     let mut records = Vec::with_capacity(grid.len());
-    let mut lam = grid[0].0;
+    let mut lam = grid[start.saturating_sub(1)].0;
     // No reference shape before the first relaxation: the rest mesh is not a relaxed state.
-    let mut shape: Option<f64> = None;
-    for (index, &(target, branch)) in grid.iter().enumerate() {
+    let mut shape: Option<f64> = if start == 0 {
+        None
+    } else {
+        shape_lambda(model, x)
+    };
+    for (index, &(target, branch)) in grid.iter().enumerate().skip(start) {
         let t0 = std::time::Instant::now();
         let mut substeps = 0;
         let mut iterations = 0;

@@ -96,3 +96,55 @@ fn a_sweep_to_lambda_m_0_3_converges_at_every_step_through_the_shape_change() {
     assert!(axes(end)[2] / axes(end)[0] > 3.0, "{series:?}");
     assert!((model.lambda_m() - 0.3).abs() < 1e-12);
 }
+
+#[test]
+fn a_sweep_resumed_from_a_saved_state_repeats_the_uninterrupted_one_bit_for_bit() {
+    // Through the steep elongation below λ_m = 0.4 (refined sub-steps whose jump test needs the
+    // previous shape) and back up: the resumed sweep must rebuild the carried state exactly.
+    use elastocap_springs::sweep::sweep_from;
+    let mesh = small_ball(21);
+    let mut model = Model::new(&mesh, Material::paper(0.4), r2(), 1.0).unwrap();
+    let rest = model.rest_positions().to_vec();
+    let mut opts = SweepOptions {
+        from: 0.5,
+        to: 0.3,
+        step: 0.05,
+        min_step: 0.05 / 16.0,
+        back: true,
+        ..Default::default()
+    };
+    opts.newton.fixed = model.gauge_dofs(&rest).unwrap();
+    let mut x = rest.clone();
+    let mut states = Vec::new();
+    let full = sweep(&mut model, &mut x, &opts, |_, xs| {
+        states.push(xs.to_vec());
+        Ok(())
+    })
+    .unwrap();
+    assert_eq!(full.len(), 9);
+    assert!(full.iter().any(|r| r.substeps > 1), "no refined step");
+    for start in [2, 5, 9] {
+        let mut m = Model::new(&mesh, Material::paper(0.4), r2(), 1.0).unwrap();
+        let mut y = states[start - 1].clone();
+        let rest_of = sweep_from(&mut m, &mut y, &opts, start, |_, _| Ok(())).unwrap();
+        assert_eq!(rest_of.len(), full.len() - start);
+        for (a, b) in full[start..].iter().zip(&rest_of) {
+            assert_eq!(a.index, b.index);
+            assert_eq!(a.lambda_m.to_bits(), b.lambda_m.to_bits());
+            assert_eq!((a.substeps, a.iterations), (b.substeps, b.iterations));
+            assert_eq!(
+                a.energies.total().to_bits(),
+                b.energies.total().to_bits(),
+                "step {}",
+                a.index
+            );
+            assert_eq!(
+                a.report.gradient_inf.to_bits(),
+                b.report.gradient_inf.to_bits()
+            );
+        }
+        assert!(y.iter().zip(&x).all(|(a, b)| a.to_bits() == b.to_bits()));
+    }
+    let mut y = x.clone();
+    assert!(sweep_from(&mut model, &mut y, &opts, 10, |_, _| Ok(())).is_err());
+}
