@@ -153,10 +153,13 @@ fn report(e: &anyhow::Error) -> ExitCode {
     ExitCode::from(exit_status(e))
 }
 
-/// The exit status for an error: [`EXIT_USAGE`] for an [`ArgError`] or a [`SceneError`], else
-/// [`EXIT_RUNTIME`].
+/// The exit status for an error: [`EXIT_USAGE`] for an [`ArgError`], a [`SceneError`] or a
+/// refused output folder ([`crate::run::state::Refused`]), else [`EXIT_RUNTIME`].
 pub fn exit_status(e: &anyhow::Error) -> u8 {
-    if e.downcast_ref::<ArgError>().is_some() || e.downcast_ref::<SceneError>().is_some() {
+    if e.downcast_ref::<ArgError>().is_some()
+        || e.downcast_ref::<SceneError>().is_some()
+        || e.downcast_ref::<crate::run::state::Refused>().is_some()
+    {
         EXIT_USAGE
     } else {
         EXIT_RUNTIME
