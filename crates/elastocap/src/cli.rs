@@ -86,6 +86,8 @@ pub enum Command {
     Mesh(quick::mesh::MeshArgs),
     /// Spring-mesh scene: relax the meshed ball while the activity λ_m falls; CSV, JSON, VTU, plot
     Run(crate::run::RunArgs),
+    /// Join the folders of a grid's shards (`run --shard I/N`) into one grid folder
+    Merge(crate::run::merge::MergeArgs),
 }
 
 /// A runnable subcommand: computes its result and returns it as text and JSON.
@@ -104,6 +106,7 @@ impl Command {
             Command::Shape(a) => a.run(global),
             Command::Mesh(a) => a.run(global),
             Command::Run(a) => a.run(global),
+            Command::Merge(a) => a.run(global),
         }
     }
 }

@@ -330,3 +330,257 @@ fn resume_refuses_a_changed_scene_a_foreign_folder_and_a_corrupt_state() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("output directory"), "{err}");
 }
+
+/// A 2 × 3 grid of tiny runs (ball edge 0.5, 3 steps each).
+const GRID_SCENE: &str = r#"{
+  "mesh": {"ball": {"radius": 1, "edge": 0.5, "seed": [1, 2]}},
+  "material": {"k_m": 0.013, "alpha_m": [0, 0.3, 0.4], "kappa_m": 2.5, "b_m": 5e4},
+  "activity": {"lambda_m": {"from": 1, "to": 0.8, "step": 0.1}},
+  "outputs": {"png": false}
+}"#;
+
+const GRID_FOLDERS: [&str; 6] = [
+    "seed=1_alpha_m=0",
+    "seed=1_alpha_m=0.3",
+    "seed=1_alpha_m=0.4",
+    "seed=2_alpha_m=0",
+    "seed=2_alpha_m=0.3",
+    "seed=2_alpha_m=0.4",
+];
+
+/// Two grid folders hold the same files: `runs.csv`, `grid.json`, and in every run folder the
+/// same `series.csv` and `series.json` steps (timing aside), VTU files and saved state.
+fn assert_same_grid(a: &Path, b: &Path) {
+    for f in ["runs.csv", "grid.json"] {
+        assert_eq!(
+            std::fs::read_to_string(a.join(f)).unwrap(),
+            std::fs::read_to_string(b.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    for folder in GRID_FOLDERS {
+        let (ra, rb) = (a.join(folder), b.join(folder));
+        assert_eq!(
+            csv_without_seconds(&ra.join("series.csv")),
+            csv_without_seconds(&rb.join("series.csv")),
+            "{folder}/series.csv"
+        );
+        assert_eq!(
+            steps_without_seconds(&ra.join("series.json")),
+            steps_without_seconds(&rb.join("series.json")),
+            "{folder}/series.json"
+        );
+        let mut names: Vec<String> = std::fs::read_dir(&ra)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(
+            names,
+            [
+                "series.csv",
+                "series.json",
+                "state",
+                "step_0000.vtu",
+                "step_0001.vtu",
+                "step_0002.vtu"
+            ]
+        );
+        for f in ["step_0000.vtu", "step_0002.vtu", "state/run.json"] {
+            assert_eq!(
+                std::fs::read(ra.join(f)).unwrap(),
+                std::fs::read(rb.join(f)).unwrap(),
+                "{folder}/{f}"
+            );
+        }
+    }
+}
+
+#[test]
+fn shards_merged_equal_one_unsharded_run_and_bad_merges_are_refused() {
+    let s = Scratch::new("grid");
+    let scene = s.write("grid.json", GRID_SCENE);
+    // Unsharded, two runs at a time.
+    let out = ok(&["run", &scene, "--out", &s.s("all"), "--jobs", "2"]);
+    assert!(out.contains("6 of 6, 6 finished"), "{out}");
+    let runs = std::fs::read_to_string(s.path("all/runs.csv")).unwrap();
+    let lines: Vec<&str> = runs.lines().collect();
+    assert_eq!(
+        lines[0],
+        "run,folder,mesh.ball.seed,material.alpha_m,finished,converged,steps"
+    );
+    assert_eq!(lines.len(), 7);
+    assert_eq!(lines[5], "4,seed=2_alpha_m=0.3,2,0.3,true,true,3");
+    // Each run is the run of its own scene: the folder of run 4 equals a plain run of
+    // seed 2, α_m = 0.3.
+    let single = s.write(
+        "single.json",
+        &GRID_SCENE
+            .replace("[1, 2]", "2")
+            .replace("[0, 0.3, 0.4]", "0.3"),
+    );
+    ok(&["run", &single, "--out", &s.s("single")]);
+    assert_eq!(
+        csv_without_seconds(&s.path("single/series.csv")),
+        csv_without_seconds(&s.path("all/seed=2_alpha_m=0.3/series.csv"))
+    );
+    // Three uneven shards (2 runs each, interleaved), one at a time, merged.
+    let shard_dirs: Vec<String> = (0..3).map(|i| s.s(&format!("shard{i}"))).collect();
+    for (i, d) in shard_dirs.iter().enumerate() {
+        let spec = format!("{i}/3");
+        let out = ok(&["run", &scene, "--out", d, "--shard", &spec]);
+        assert!(out.contains(&format!("2 of 6 (shard {i}/3)")), "{out}");
+    }
+    assert!(s.path("shard1/seed=1_alpha_m=0.3").is_dir());
+    assert!(!s.path("shard1/seed=1_alpha_m=0").exists());
+    let merged = s.s("merged");
+    let mut args = vec!["merge", "--out", &merged];
+    args.extend(shard_dirs.iter().map(String::as_str));
+    let out = ok(&args);
+    assert!(out.contains("6 from 3 shards"), "{out}");
+    assert_same_grid(&s.path("all"), &s.path("merged"));
+    // Merging again into the merged folder is allowed (same scene), into another is not.
+    ok(&args);
+    let refused = |args: &[&str], what: &str| {
+        let (code, _, err) = run(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(what), "{args:?}: {err}");
+    };
+    let m2 = s.s("m2");
+    // A gap: shard 2 missing.
+    refused(
+        &["merge", "--out", &m2, &shard_dirs[0], &shard_dirs[1]],
+        "shards 2/3 missing",
+    );
+    // An overlap.
+    refused(
+        &[
+            "merge",
+            "--out",
+            &m2,
+            &shard_dirs[0],
+            &shard_dirs[1],
+            &shard_dirs[2],
+            &shard_dirs[1],
+        ],
+        "overlap",
+    );
+    // A foreign folder.
+    refused(
+        &["merge", "--out", &m2, &shard_dirs[0], &s.s("single")],
+        "not a grid folder",
+    );
+    // A shard of another scene.
+    let other = s.write(
+        "other.json",
+        &GRID_SCENE.replace("\"b_m\": 5e4", "\"b_m\": 6e4"),
+    );
+    let o2 = s.s("other2");
+    ok(&["run", &other, "--out", &o2, "--shard", "2/3"]);
+    refused(
+        &["merge", "--out", &m2, &shard_dirs[0], &shard_dirs[1], &o2],
+        "material.b_m",
+    );
+    // An unfinished run: its state says so.
+    let st = s.path("shard2/seed=1_alpha_m=0.4/state/run.json");
+    let text = std::fs::read_to_string(&st).unwrap();
+    std::fs::write(
+        &st,
+        text.replace("\"finished\": true", "\"finished\": false"),
+    )
+    .unwrap();
+    refused(&args_with(&m2, &shard_dirs), "has not finished");
+    // A non-empty foreign --out.
+    refused(&args_with(&s.s("shard0"), &shard_dirs), "another grid");
+    // Resuming a shard against a changed list names the list.
+    let changed = s.write(
+        "changed.json",
+        &GRID_SCENE.replace("[0, 0.3, 0.4]", "[0, 0.3, 0.5]"),
+    );
+    let (code, _, err) = run(&[
+        "run",
+        &changed,
+        "--out",
+        &shard_dirs[0],
+        "--shard",
+        "0/3",
+        "--resume",
+    ]);
+    assert!(code == 2 && err.contains("material.alpha_m"), "{err}");
+    let (code, _, err) = run(&[
+        "run",
+        &scene,
+        "--out",
+        &shard_dirs[0],
+        "--shard",
+        "1/3",
+        "--resume",
+    ]);
+    assert!(code == 2 && err.contains("shard 0/3"), "{err}");
+    // ... and resuming it as it was finishes the run left unfinished above.
+    ok(&[
+        "run",
+        &scene,
+        "--out",
+        &shard_dirs[2],
+        "--shard",
+        "2/3",
+        "--resume",
+    ]);
+}
+
+fn args_with<'a>(out: &'a str, dirs: &'a [String]) -> Vec<&'a str> {
+    let mut v = vec!["merge", "--out", out];
+    v.extend(dirs.iter().map(String::as_str));
+    v
+}
+
+#[test]
+fn bad_grid_arguments_are_usage_errors_naming_them() {
+    let s = Scratch::new("badgrid");
+    let scene = s.write("grid.json", GRID_SCENE);
+    let out = s.s("out");
+    for bad in ["3/2", "0/0", "x/4"] {
+        let (code, _, err) = run(&["run", &scene, "--out", &out, "--shard", bad]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains(&format!("'{bad}' for '--shard'")), "{err}");
+    }
+    let (code, _, err) = run(&["run", &scene, "--out", &out, "--shard", "0/7"]);
+    assert!(code == 2 && err.contains("6 runs"), "{err}");
+    let (code, _, err) = run(&["run", &scene, "--out", &out, "--jobs", "0"]);
+    assert!(code == 2 && err.contains("--jobs"), "{err}");
+    // 201 seeds: more than the limit without --yes; nothing is written.
+    let seeds: Vec<String> = (1..=201).map(|k| k.to_string()).collect();
+    let big = s.write(
+        "big.json",
+        &GRID_SCENE
+            .replace("[1, 2]", &format!("[{}]", seeds.join(", ")))
+            .replace("[0, 0.3, 0.4]", "0"),
+    );
+    let (code, _, err) = run(&["run", &big, "--out", &s.s("big")]);
+    assert!(
+        code == 2 && err.contains("201 runs") && err.contains("--yes"),
+        "{err}"
+    );
+    assert!(!s.path("big").exists());
+    // One value out of range names its run and the field, before any run starts.
+    let bad = s.write("bad.json", &GRID_SCENE.replace("[0, 0.3, 0.4]", "[0, 1.5]"));
+    let (code, _, err) = run(&["run", &bad, "--out", &s.s("bad")]);
+    assert!(
+        code == 2 && err.contains("material.alpha_m") && err.contains("alpha_m=1.5"),
+        "{err}"
+    );
+    assert!(!s.path("bad").exists());
+    // Lists elsewhere are refused, naming where lists are allowed.
+    let bad = s.write(
+        "bad2.json",
+        &GRID_SCENE.replace("\"to\": 0.8", "\"to\": [0.8, 0.7]"),
+    );
+    let (code, _, err) = run(&["run", &bad, "--out", &s.s("bad")]);
+    assert!(
+        code == 2 && err.contains("activity.lambda_m.to") && err.contains("material.kappa_m"),
+        "{err}"
+    );
+    let (code, _, err) = run(&["merge", "--out", &s.s("m")]);
+    assert_eq!(code, 2, "{err}");
+}

@@ -380,7 +380,11 @@ impl Scene {
         if let Some(path) = first_array(&value, String::new()) {
             return Err(SceneError::field(
                 path,
-                "a JSON array, where the scene expects an object or a single value",
+                format!(
+                    "a JSON array, where the scene expects an object or a single value (lists \
+                     are allowed only for the grid parameters {})",
+                    super::grid::GRID_KEYS.join(", ")
+                ),
             )
             .into());
         }
