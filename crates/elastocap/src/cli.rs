@@ -88,6 +88,8 @@ pub enum Command {
     Run(crate::run::RunArgs),
     /// Join the folders of a grid's shards (`run --shard I/N`) into one grid folder
     Merge(crate::run::merge::MergeArgs),
+    /// Write (and with --submit, submit) a Slurm job array running a grid's shards, and its merge
+    Slurm(crate::run::slurm::SlurmArgs),
 }
 
 /// A runnable subcommand: computes its result and returns it as text and JSON.
@@ -107,6 +109,7 @@ impl Command {
             Command::Mesh(a) => a.run(global),
             Command::Run(a) => a.run(global),
             Command::Merge(a) => a.run(global),
+            Command::Slurm(a) => a.run(global),
         }
     }
 }

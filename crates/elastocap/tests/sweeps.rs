@@ -584,3 +584,234 @@ fn bad_grid_arguments_are_usage_errors_naming_them() {
     let (code, _, err) = run(&["merge", "--out", &s.s("m")]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// Whether the Slurm test must run: ELASTOCAP_REQUIRE_SLURM=1 (set by `.ci/run`, which
+/// installs the packages) makes every missing piece a failure.
+fn slurm_required() -> bool {
+    std::env::var("ELASTOCAP_REQUIRE_SLURM").is_ok_and(|v| v == "1")
+}
+
+/// Why this machine cannot start the test cluster, if it cannot.
+fn slurm_missing() -> Option<String> {
+    let uid = Command::new("id").arg("-u").output().ok()?;
+    if String::from_utf8_lossy(&uid.stdout).trim() != "0" {
+        return Some("not root (slurmd and munged need root)".into());
+    }
+    for b in [
+        "munged",
+        "slurmctld",
+        "slurmd",
+        "sbatch",
+        "squeue",
+        "scontrol",
+    ] {
+        let found = Command::new("sh")
+            .args(["-c", &format!("command -v {b}")])
+            .output()
+            .is_ok_and(|o| o.status.success());
+        if !found {
+            return Some(format!(
+                "{b} not found (scripts/slurm-test-cluster.sh install: apt-get install slurm-wlm munge)"
+            ));
+        }
+    }
+    None
+}
+
+/// One test cluster per machine at a time (the daemons use fixed ports): a lock directory
+/// holding the owner's pid, taken over when that process is gone.
+struct ClusterLock(PathBuf);
+
+impl ClusterLock {
+    fn take() -> ClusterLock {
+        let dir = std::env::temp_dir().join("elastocap-slurm-test.lock");
+        let deadline = Instant::now() + Duration::from_secs(600);
+        loop {
+            if std::fs::create_dir(&dir).is_ok() {
+                std::fs::write(dir.join("pid"), std::process::id().to_string()).unwrap();
+                return ClusterLock(dir);
+            }
+            let owner = std::fs::read_to_string(dir.join("pid")).unwrap_or_default();
+            let alive =
+                !owner.trim().is_empty() && Path::new(&format!("/proc/{}", owner.trim())).exists();
+            if !alive {
+                let _ = std::fs::remove_dir_all(&dir);
+                continue;
+            }
+            assert!(
+                Instant::now() < deadline,
+                "the Slurm test cluster stayed locked by pid {owner}"
+            );
+            std::thread::sleep(Duration::from_millis(500));
+        }
+    }
+}
+
+impl Drop for ClusterLock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The cluster started by scripts/slurm-test-cluster.sh, stopped on drop (also on a panic).
+struct Cluster {
+    dir: PathBuf,
+    conf: String,
+    _lock: ClusterLock,
+}
+
+fn cluster_script() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scripts/slurm-test-cluster.sh")
+}
+
+impl Cluster {
+    fn start(dir: PathBuf) -> Cluster {
+        let lock = ClusterLock::take();
+        let out = Command::new(cluster_script())
+            .arg("start")
+            .arg(&dir)
+            .output()
+            .expect("the cluster script runs");
+        assert!(
+            out.status.success(),
+            "starting the Slurm test cluster failed: {}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        Cluster {
+            conf: dir.join("slurm.conf").display().to_string(),
+            dir,
+            _lock: lock,
+        }
+    }
+
+    fn cmd(&self, program: &str) -> Command {
+        let mut c = Command::new(program);
+        c.env("SLURM_CONF", &self.conf);
+        c
+    }
+
+    /// `scontrol show job ID`'s `JobState`s (one per array task).
+    fn states(&self, job: &str) -> Vec<String> {
+        let out = self
+            .cmd("scontrol")
+            .args(["show", "job", job])
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&out.stdout)
+            .split_whitespace()
+            .filter_map(|w| w.strip_prefix("JobState="))
+            .map(String::from)
+            .collect()
+    }
+}
+
+impl Drop for Cluster {
+    fn drop(&mut self) {
+        let _ = Command::new(cluster_script())
+            .arg("stop")
+            .arg(&self.dir)
+            .status();
+    }
+}
+
+#[test]
+fn a_grid_as_a_slurm_array_on_a_real_cluster_merges_to_the_unsharded_run() {
+    if let Some(why) = slurm_missing() {
+        assert!(
+            !slurm_required(),
+            "ELASTOCAP_REQUIRE_SLURM=1 but the Slurm test cannot run: {why}"
+        );
+        eprintln!(
+            "NOT RUN: the Slurm test needs a local single-node cluster: {why}. `.ci/run` installs \
+             it and sets ELASTOCAP_REQUIRE_SLURM=1, which turns this into a failure."
+        );
+        return;
+    }
+    let t0 = Instant::now();
+    let s = Scratch::new("slurm");
+    let scene = s.write("grid.json", GRID_SCENE);
+    let cluster = Cluster::start(s.path("cluster"));
+    let started = t0.elapsed();
+    // Three array tasks for six runs, and the dependent merge.
+    let out = cluster
+        .cmd(BIN)
+        .args([
+            "--json",
+            "slurm",
+            &scene,
+            "--out",
+            &s.s("slurm"),
+            "--tasks",
+            "3",
+            "--time",
+            "5",
+            "--submit",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let array = v["array_job"].as_str().unwrap().to_string();
+    let merge = v["merge_job"].as_str().unwrap().to_string();
+    let script = std::fs::read_to_string(s.path("slurm/slurm/array.sbatch")).unwrap();
+    assert!(script.contains("#SBATCH --array=0-2"), "{script}");
+    assert!(
+        script.contains("--shard \"$SLURM_ARRAY_TASK_ID/3\" --resume"),
+        "{script}"
+    );
+    // Wait for the merge job (it starts only after every array task succeeded).
+    let deadline = Instant::now() + Duration::from_secs(180);
+    loop {
+        let st = cluster.states(&merge);
+        if st.iter().any(|s| s == "COMPLETED") {
+            break;
+        }
+        assert!(
+            !st.iter()
+                .any(|s| ["FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL"].contains(&s.as_str())),
+            "merge job {merge}: {st:?}; array {array}: {:?}; logs: {}",
+            cluster.states(&array),
+            logs(&s.path("slurm/slurm/logs"))
+        );
+        assert!(
+            Instant::now() < deadline,
+            "the Slurm jobs did not finish in 180 s: array {:?}, merge {st:?}; logs: {}",
+            cluster.states(&array),
+            logs(&s.path("slurm/slurm/logs"))
+        );
+        std::thread::sleep(Duration::from_millis(300));
+    }
+    let array_states = cluster.states(&array);
+    assert_eq!(array_states.len(), 3, "{array_states:?}");
+    assert!(
+        array_states.iter().all(|s| s == "COMPLETED"),
+        "{array_states:?}"
+    );
+    let submitted = t0.elapsed();
+    // The merged grid equals one unsharded run on this machine.
+    ok(&["run", &scene, "--out", &s.s("local")]);
+    assert_same_grid(&s.path("local"), &s.path("slurm/merged"));
+    drop(cluster);
+    eprintln!(
+        "slurm test: cluster up in {:.1} s, array + merge done {:.1} s after that",
+        started.as_secs_f64(),
+        (submitted - started).as_secs_f64()
+    );
+}
+
+fn logs(dir: &Path) -> String {
+    let mut out = String::new();
+    for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+        out += &format!(
+            "\n--- {}\n{}",
+            e.path().display(),
+            std::fs::read_to_string(e.path()).unwrap_or_default()
+        );
+    }
+    out
+}

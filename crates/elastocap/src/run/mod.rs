@@ -34,6 +34,7 @@ mod one;
 pub mod plot;
 pub mod scene;
 pub mod series;
+pub mod slurm;
 pub mod state;
 
 use std::fmt::Write as _;
