@@ -248,6 +248,29 @@ fn a_run_killed_at_random_moments_and_resumed_equals_an_uninterrupted_run() {
     }
     let back = std::fs::read_to_string(part.join("series.csv")).unwrap();
     assert_eq!(back.matches(",back,").count(), 20, "the back branch");
+    // Hysteresis: no snap-through on this sweep, so the way back retraces the way down: the
+    // same energy at each λ_m on both legs (to the solver's tolerance).
+    let header: Vec<&str> = back.lines().next().unwrap().split(',').collect();
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let rows: Vec<Vec<&str>> = back
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert!(rows.iter().all(|r| r[col("snap_through")] == "false"));
+    for k in 0..20 {
+        let (down, up) = (&rows[k], &rows[40 - k]);
+        assert_eq!(down[0], up[0], "λ_m of rows {k} and {}", 40 - k);
+        let (ed, eu): (f64, f64) = (
+            down[col("energy")].parse().unwrap(),
+            up[col("energy")].parse().unwrap(),
+        );
+        assert!(
+            (ed - eu).abs() < 1e-9 * ed.abs(),
+            "λ_m = {}: {ed} down, {eu} up",
+            down[0]
+        );
+    }
     // A finished run resumed again does nothing and changes nothing.
     let before = std::fs::read(part.join("series.csv")).unwrap();
     let out = ok(&args);
@@ -814,4 +837,101 @@ fn logs(dir: &Path) -> String {
         );
     }
     out
+}
+
+#[test]
+fn a_run_with_outputs_movie_writes_a_paraview_collection_frames_and_a_gif() {
+    let s = Scratch::new("movie");
+    let scene = s.write(
+        "movie.json",
+        r#"{
+  "mesh": {"ball": {"radius": 1, "edge": 0.5, "seed": 1}},
+  "material": {"k_m": 0.013, "alpha_m": 0.4, "kappa_m": 2.5, "b_m": 5e4},
+  "activity": {"lambda_m": {"from": 1, "to": 0.8, "step": 0.1}, "back": true},
+  "outputs": {"png": false, "movie": true}
+}"#,
+    );
+    let dir = s.path("out");
+    ok(&["run", &scene, "--out", &s.s("out")]);
+    // series.pvd: one DataSet per step, timestep = index, lambda_m and branch as in series.csv.
+    let pvd = std::fs::read_to_string(dir.join("series.pvd")).unwrap();
+    assert!(
+        pvd.starts_with("<?xml") && pvd.contains("type=\"Collection\""),
+        "{pvd}"
+    );
+    let csv = std::fs::read_to_string(dir.join("series.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 5);
+    let sets: Vec<&str> = pvd.lines().filter(|l| l.contains("<DataSet")).collect();
+    assert_eq!(sets.len(), 5);
+    let attr = |l: &str, k: &str| -> String {
+        let start = l.find(&format!(" {k}=\"")).unwrap() + k.len() + 3;
+        l[start..].split('"').next().unwrap().to_string()
+    };
+    for (k, (set, row)) in sets.iter().zip(&rows).enumerate() {
+        assert_eq!(attr(set, "timestep"), k.to_string());
+        assert_eq!(attr(set, "lambda_m"), row[0]);
+        assert_eq!(attr(set, "branch"), row[13]);
+        let f = attr(set, "file");
+        elastocap_mesh::TetMesh::read_vtu(dir.join(&f)).unwrap();
+    }
+    assert_eq!(attr(sets[3], "branch"), "back");
+    // The GIF: five frames of the fixed size, looping.
+    let file = std::fs::File::open(dir.join("movie.gif")).unwrap();
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts.read_info(file).unwrap();
+    assert_eq!((dec.width(), dec.height()), (400, 400));
+    let mut frames = 0;
+    while let Some(f) = dec.read_next_frame().unwrap() {
+        assert_eq!((f.width, f.height), (400, 400));
+        frames += 1;
+    }
+    assert_eq!(frames, 5);
+    // Frame 0, the nearly passive ball, seen by an orthographic camera: its silhouette is a
+    // disc, π/4 of its bounding box, as tall as it is wide.
+    let dec = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(dir.join("frame_0000.png")).unwrap(),
+    ));
+    let mut reader = dec.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.width, info.height), (400, 400));
+    let (mut area, mut xs, mut ys) = (0usize, (400, 0), (400, 0));
+    // Between the title (top 28 px) and the colour bar's caption (bottom 56 px).
+    for y in 28..344usize {
+        for x in 0..400usize {
+            let p = &buf[3 * (400 * y + x)..3 * (400 * y + x) + 3];
+            if p != [255, 255, 255] {
+                area += 1;
+                xs = (xs.0.min(x), xs.1.max(x));
+                ys = (ys.0.min(y), ys.1.max(y));
+            }
+        }
+    }
+    let (w, h) = ((xs.1 - xs.0 + 1) as f64, (ys.1 - ys.0 + 1) as f64);
+    assert!((w / h - 1.0).abs() < 0.06, "silhouette {w} × {h}");
+    let disc = std::f64::consts::PI / 4.0 * w * h;
+    assert!(
+        (area as f64 / disc - 1.0).abs() < 0.06,
+        "area {area} against a disc's {disc}"
+    );
+    // The frames differ: the shape and its colours change along the sweep.
+    assert_ne!(
+        std::fs::read(dir.join("frame_0000.png")).unwrap(),
+        std::fs::read(dir.join("frame_0002.png")).unwrap()
+    );
+    // The movie needs the VTU files.
+    let bad = s.write(
+        "bad.json",
+        &std::fs::read_to_string(s.path("movie.json"))
+            .unwrap()
+            .replace("\"png\": false", "\"png\": false, \"vtu\": false"),
+    );
+    let (code, _, err) = run(&["run", &bad, "--out", &s.s("bad")]);
+    assert!(code == 2 && err.contains("outputs.movie"), "{err}");
 }

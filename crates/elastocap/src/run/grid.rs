@@ -234,8 +234,14 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
         *slot = values[0].clone();
         axes.push(Axis { path, values });
     }
-    // The first run's scene also reports every error that is not about the lists.
-    let first = Scene::parse(&value.to_string())?;
+    // The first run's scene also reports every error that is not about the lists: from the
+    // file as written when there are none (positions in the file), else from the first run's
+    // values (whose positions would not be the file's: left out).
+    let first = if axes.is_empty() {
+        Scene::parse(text)?
+    } else {
+        Scene::parse(&value.to_string()).map_err(without_position)?
+    };
     let mut canonical = serde_json::to_value(&first)?;
     for a in &axes {
         if let Some(slot) = canonical.pointer_mut(&pointer(a.path)) {
@@ -271,7 +277,9 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
         let scene = if index == 0 {
             first.clone()
         } else {
-            Scene::parse(&v.to_string()).with_context(|| format!("grid run {folder}"))?
+            Scene::parse(&v.to_string())
+                .map_err(without_position)
+                .with_context(|| format!("grid run {folder}"))?
         };
         runs.push(GridRun {
             index,
@@ -285,6 +293,19 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
         runs,
         canonical,
     })
+}
+
+/// A scene error of a re-serialised scene without serde's " at line L column C".
+fn without_position(e: anyhow::Error) -> anyhow::Error {
+    match e.downcast::<SceneError>() {
+        Ok(mut se) => {
+            if let Some(k) = se.what.rfind(" at line ") {
+                se.what.truncate(k);
+            }
+            se.into()
+        }
+        Err(e) => e,
+    }
 }
 
 /// The header of `runs.csv`.

@@ -30,6 +30,7 @@
 pub mod atomic;
 pub mod grid;
 pub mod merge;
+pub mod movie;
 mod one;
 pub mod plot;
 pub mod scene;

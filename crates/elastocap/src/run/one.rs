@@ -16,7 +16,7 @@ use serde_json::{Value, json};
 use super::scene::{MeshSource, Scene};
 use super::series::{self, Mapping};
 use super::state::{self, RunState};
-use super::{atomic, plot};
+use super::{atomic, movie, plot};
 use crate::Output;
 use crate::error::{Flag, SceneError, flags};
 use crate::output::{json_num, num};
@@ -208,6 +208,8 @@ struct Writer<'a> {
     map: Mapping,
     /// The VTU snapshots (none when `outputs.vtu` is false).
     vtu: Option<Snapshots>,
+    /// The movie (none unless `outputs.movie`).
+    movie: Option<movie::Movie>,
     state: RunState,
     bar: &'a ProgressBar,
 }
@@ -243,6 +245,15 @@ impl Writer<'_> {
             Some(snap) => snap.write(&self.dir, rec, x)?,
             None => None,
         };
+        if let Some(m) = &mut self.movie {
+            m.step(
+                &self.dir,
+                rec.index,
+                rec.lambda_m,
+                rec.branch.as_str(),
+                vtu.as_deref(),
+            )?;
+        }
         let name = state::x_name(rec.index);
         let bytes = state::x_bytes(x);
         atomic::write(&state::dir(&self.dir).join(&name), &bytes)?;
@@ -493,6 +504,11 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
     } else {
         None
     };
+    let movie = if scene.outputs.movie {
+        Some(movie::Movie::new(&model, &built.mesh, &steps)?)
+    } else {
+        None
+    };
     spec.bar.set_length(grid.len() as u64);
     spec.bar.set_position(start as u64);
     let mut w = Writer {
@@ -502,6 +518,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
         steps,
         map,
         vtu,
+        movie,
         state: RunState {
             format: state::FORMAT.into(),
             version: state::VERSION,
@@ -587,12 +604,18 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
                 )?;
             }
         }
+        if let Some(movie) = &mut w.movie {
+            movie.finish(dir).context("writing the movie")?;
+        }
         w.write_json(true)?;
         w.state.finished = true;
         w.write_state()?;
     }
     if scene.outputs.png {
         files.extend(["series.png".to_string(), "series.svg".to_string()]);
+    }
+    if let Some(movie) = &w.movie {
+        files.extend(movie.files());
     }
     let seconds = t0.elapsed().as_secs_f64();
     let summary = Summary::new(&rows);

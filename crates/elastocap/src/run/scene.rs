@@ -328,6 +328,10 @@ pub struct Outputs {
     /// `series.png` and `series.svg` (default true).
     #[serde(default = "yes")]
     pub png: bool,
+    /// The relaxation as a movie: `series.pvd`, `frame_NNNN.png`, `movie.gif` (default false;
+    /// needs `vtu`).
+    #[serde(default)]
+    pub movie: bool,
 }
 
 impl Default for Outputs {
@@ -335,6 +339,7 @@ impl Default for Outputs {
         Outputs {
             vtu: true,
             png: true,
+            movie: false,
         }
     }
 }
@@ -464,6 +469,13 @@ impl Scene {
             return Err(
                 ArgError::new("continuum.edge", a.to_string(), "a finite number > 0").into(),
             );
+        }
+        if self.outputs.movie && !self.outputs.vtu {
+            return Err(SceneError::field(
+                "outputs.movie",
+                "needs outputs.vtu true (the movie is made from the step VTU files)",
+            )
+            .into());
         }
         self.mesh_source(dir)
     }
