@@ -58,7 +58,7 @@ enum Cmd {
     },
     /// Error against run time for every method with an accuracy knob; writes docs/error-vs-runtime.md.
     Bench {
-        /// Only these areas (special, dispersion, shape, mesh).
+        /// Only these areas (special, dispersion, shape, mesh, springs, sweeps).
         areas: Vec<String>,
         /// Fewer repetitions and smaller problems.
         #[arg(long)]

@@ -15,6 +15,10 @@
 //! elastocap --json sphere mode --kappa-r 0.01        # one JSON object, for scripts
 //! elastocap run scenes/quick.json                    # spring-mesh run: λ_m from 1 down,
 //!                                                    # out/quick/series.{csv,json,png,svg}, VTU
+//! elastocap run scene.json --out d --resume          # continue a killed run where it stopped
+//! elastocap run grid.json --out g --shard 0/4        # a scene with lists: one part of its grid
+//! elastocap merge --out g g0 g1 g2 g3                # join a grid's shards
+//! elastocap slurm grid.json --out g --submit         # a Slurm job array and its merge job
 //! ```
 //!
 //! Every command prints plain text by default; with `--json` (anywhere on the command line) it

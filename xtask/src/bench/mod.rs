@@ -13,6 +13,7 @@ mod shape;
 mod shape_cylinder;
 mod special;
 mod springs;
+mod sweeps;
 
 /// One measurement: a method at one setting of its accuracy knob.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -64,6 +65,7 @@ pub fn areas() -> Vec<(&'static str, AreaFn)> {
         ("shape", shape_cylinder::run),
         ("mesh", mesh::run),
         ("springs", springs::run),
+        ("sweeps", sweeps::run),
     ]
 }
 

@@ -24,6 +24,11 @@
 //! but the positions (saved bit for bit) and what follows from them
 //! ([`elastocap_springs::sweep::sweep_from`]).
 //!
+//! A scene may give lists for material and mesh parameters ([`grid::GRID_KEYS`]): the run is
+//! then a grid of runs, one folder each, indexed in `runs.csv` ([`grid`]); `--shard I/N` runs
+//! one interleaved part, [`merge`] joins the parts, [`slurm`] writes the job array that runs
+//! them on a cluster. `outputs.movie` adds [`movie`].
+//!
 //! A step that did not converge is kept and marked (`converged` false), never dropped. A fresh
 //! run replaces what an earlier run left in the directory (`series.*`, `step_*.vtu`, `state/`).
 
@@ -148,7 +153,9 @@ impl Run for RunArgs {
         if self.jobs == 0 {
             return Err(ArgError::new("--jobs", "0", "at least 1 run at a time").into());
         }
+        let t_expand = std::time::Instant::now();
         let loaded = load_scene(&self.scene).with_context(ctx)?;
+        let expand_seconds = t_expand.elapsed().as_secs_f64();
         let n = loaded.grid.runs.len();
         check_limit(n, self.yes).with_context(ctx)?;
         if let Some(s) = shard
@@ -206,6 +213,7 @@ impl Run for RunArgs {
             resume: self.resume,
             jobs: self.jobs,
             show,
+            expand_seconds,
         })
         .with_context(ctx)
     }
@@ -220,6 +228,8 @@ struct GridJob<'a> {
     resume: bool,
     jobs: usize,
     show: bool,
+    /// Seconds spent reading, expanding and checking the scene.
+    expand_seconds: f64,
 }
 
 /// Runs the runs of a grid (of one shard) in `job.dir/<folder>`, `job.jobs` at a time, each in
@@ -229,10 +239,12 @@ fn run_grid(job: &GridJob) -> anyhow::Result<Output> {
     let t0 = std::time::Instant::now();
     let grid = &job.loaded.grid;
     let dir = job.dir;
+    let t_index = std::time::Instant::now();
     grid::prepare(dir, grid, job.shard, job.resume)?;
     let todo: Vec<usize> = (0..grid.runs.len())
         .filter(|&i| job.shard.is_none_or(|s| s.has(i)))
         .collect();
+    let sums: Mutex<(f64, f64)> = Mutex::new((0.0, 0.0));
     let status: Mutex<Vec<(usize, RunStatus)>> = Mutex::new(
         todo.iter()
             .map(|&i| (i, RunStatus::read(&grid::run_dir(dir, &grid.runs[i]))))
@@ -253,6 +265,7 @@ fn run_grid(job: &GridJob) -> anyhow::Result<Output> {
         grid,
         &status.lock().map_err(|_| anyhow::anyhow!("poisoned"))?,
     )?;
+    let index_time = Mutex::new(t_index.elapsed());
     let bar = progress(job.show, "runs");
     bar.set_length(todo.len() as u64);
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
@@ -291,9 +304,17 @@ fn run_grid(job: &GridJob) -> anyhow::Result<Output> {
                 Some(p) => p.install(|| one::run_one(&spec)),
                 None => one::run_one(&spec),
             };
-            if let Err(e) = result {
-                if let Ok(mut f) = failures.lock() {
-                    f.push(format!("{}: {e:#}", run.folder));
+            match result {
+                Err(e) => {
+                    if let Ok(mut f) = failures.lock() {
+                        f.push(format!("{}: {e:#}", run.folder));
+                    }
+                }
+                Ok(o) => {
+                    if let Ok(mut t) = sums.lock() {
+                        t.0 += o.sweep_seconds;
+                        t.1 += o.overhead_seconds;
+                    }
                 }
             }
             let st = RunStatus::read(&rdir);
@@ -301,7 +322,11 @@ fn run_grid(job: &GridJob) -> anyhow::Result<Output> {
                 if let Some(row) = s.iter_mut().find(|r| r.0 == i) {
                     row.1 = st;
                 }
+                let t = std::time::Instant::now();
                 grid::write_runs_csv(dir, grid, &s)?;
+                if let Ok(mut it) = index_time.lock() {
+                    *it += t.elapsed();
+                }
             }
             bar.set_message(run.folder.clone());
             bar.inc(1);
@@ -321,6 +346,12 @@ fn run_grid(job: &GridJob) -> anyhow::Result<Output> {
     for r in results {
         r?;
     }
+    let index_seconds = index_time
+        .into_inner()
+        .map_err(|_| anyhow::anyhow!("poisoned"))?
+        .as_secs_f64();
+    let (sweep_seconds, runs_overhead) =
+        sums.into_inner().map_err(|_| anyhow::anyhow!("poisoned"))?;
     let status = status
         .into_inner()
         .map_err(|_| anyhow::anyhow!("poisoned"))?;
@@ -393,7 +424,14 @@ fn run_grid(job: &GridJob) -> anyhow::Result<Output> {
         "finished": finished,
         "converged": converged,
         "wall_seconds": seconds,
-        "units": {"wall_seconds": "seconds", "steps": "λ_m grid steps written"},
+        "sweep_seconds": sweep_seconds,
+        "overhead_seconds": runs_overhead + job.expand_seconds + index_seconds,
+        "units": {
+            "wall_seconds": "seconds",
+            "steps": "λ_m grid steps written",
+            "sweep_seconds": "seconds in the runs' sweeps, summed over runs",
+            "overhead_seconds": "seconds expanding the grid, indexing (grid.json, runs.csv) and in the runs' own machinery (outputs, state), summed",
+        },
     });
     Ok(Output::new(t, json))
 }

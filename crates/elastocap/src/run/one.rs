@@ -49,6 +49,11 @@ pub struct RunOutcome {
     pub all_converged: bool,
     /// The grid step the run resumed at (`None`: started afresh).
     pub resumed_at: Option<usize>,
+    /// Seconds in the sweep itself (relaxations, fits), without writing the outputs.
+    pub sweep_seconds: f64,
+    /// Seconds of the machinery: writing every output and the state, the resume checks and
+    /// read-back, the plot and the movie.
+    pub overhead_seconds: f64,
 }
 
 /// `step_<digits>.vtu`.
@@ -212,6 +217,8 @@ struct Writer<'a> {
     movie: Option<movie::Movie>,
     state: RunState,
     bar: &'a ProgressBar,
+    /// Time spent writing steps.
+    io: std::time::Duration,
 }
 
 impl Writer<'_> {
@@ -240,6 +247,13 @@ impl Writer<'_> {
     /// Writes one finished step: its VTU (and movie frame), its state, `series.csv`,
     /// `series.json`, then commits it in `state/run.json`.
     fn step(&mut self, rec: &StepRecord, x: &[f64]) -> anyhow::Result<()> {
+        let t0 = Instant::now();
+        let r = self.write_step(rec, x);
+        self.io += t0.elapsed();
+        r
+    }
+
+    fn write_step(&mut self, rec: &StepRecord, x: &[f64]) -> anyhow::Result<()> {
         let cells = series::cells(rec, &self.map);
         let vtu = match &mut self.vtu {
             Some(snap) => snap.write(&self.dir, rec, x)?,
@@ -388,11 +402,14 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
     let scene = spec.scene;
     let dir = spec.dir;
     let canonical = serde_json::to_value(scene)?;
+    let mut overhead = std::time::Duration::ZERO;
+    let t_check = Instant::now();
     let resumed = if spec.resume { state::load(dir)? } else { None };
     if let Some(st) = &resumed {
         state::check_same_scene(dir, &st.scene, &canonical)?;
     }
     atomic::ensure_writable_dir(dir)?;
+    overhead += t_check.elapsed();
 
     let built = build_mesh(spec.source)?;
     let mut opts = scene.sweep_options();
@@ -453,6 +470,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
     let mut x = model.rest_positions().to_vec();
 
     // Resume: check the state against this scene's mesh and grid, read back the finished steps.
+    let t_resume = Instant::now();
     let mut csv = series::csv_header();
     let mut steps: Vec<Value> = Vec::new();
     let start = match &resumed {
@@ -533,13 +551,19 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
             finished: false,
         },
         bar: &spec.bar,
+        io: std::time::Duration::ZERO,
     };
-    if !already_finished {
+    let mut sweep_time = std::time::Duration::ZERO;
+    if already_finished {
+        overhead += t_resume.elapsed();
+    } else {
         // A fresh run starts its files; a resumed one drops a step written but not committed.
         atomic::write(&dir.join("series.csv"), w.csv.as_bytes())?;
         w.write_json(false)?;
         w.write_state()?;
+        overhead += t_resume.elapsed();
         if !stopped {
+            let t_sweep = Instant::now();
             // The callback can only return the springs crate's error: keep ours aside and stop
             // the sweep with a placeholder.
             let mut failed: Option<anyhow::Error> = None;
@@ -551,6 +575,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
                     }
                 })
             });
+            sweep_time = t_sweep.elapsed().saturating_sub(w.io);
             match (result, failed) {
                 (_, Some(e)) => return Err(e),
                 (Err(e), None) => {
@@ -561,6 +586,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
         }
     }
     spec.bar.finish_and_clear();
+    let t_final = Instant::now();
 
     let rows: Vec<Row> = w.steps.iter().map(Row::from_json).collect();
     let mut files = vec!["series.csv".to_string(), "series.json".to_string()];
@@ -617,6 +643,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
     if let Some(movie) = &w.movie {
         files.extend(movie.files());
     }
+    overhead += t_final.elapsed() + w.io;
     let seconds = t0.elapsed().as_secs_f64();
     let summary = Summary::new(&rows);
     let output = summary.output(&SummaryContext {
@@ -628,12 +655,16 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
         seconds,
         files: &files,
         notes: &notes,
+        sweep_seconds: sweep_time.as_secs_f64(),
+        overhead_seconds: overhead.as_secs_f64(),
     });
     Ok(RunOutcome {
         output,
         steps: rows.len(),
         all_converged: summary.converged == rows.len(),
         resumed_at,
+        sweep_seconds: sweep_time.as_secs_f64(),
+        overhead_seconds: overhead.as_secs_f64(),
     })
 }
 
@@ -710,6 +741,8 @@ struct SummaryContext<'a> {
     seconds: f64,
     files: &'a [String],
     notes: &'a [String],
+    sweep_seconds: f64,
+    overhead_seconds: f64,
 }
 
 impl<'a> Summary<'a> {
@@ -794,6 +827,8 @@ impl<'a> Summary<'a> {
             "edge_nominal": json_num(c.map.edge),
             "mu": json_num(c.map.mu),
             "wall_seconds": json_num(c.seconds),
+            "sweep_seconds": json_num(c.sweep_seconds),
+            "overhead_seconds": json_num(c.overhead_seconds),
             "files": c.files,
             "notes": c.notes,
             "units": {
@@ -805,6 +840,8 @@ impl<'a> Summary<'a> {
                 "edge_nominal": "a of Eq. lambdamtogamma, length unit",
                 "mu": "μ of the meshed ball, energy per volume",
                 "wall_seconds": "seconds",
+                "sweep_seconds": "seconds in the sweep (relaxations, fits), outputs not counted",
+                "overhead_seconds": "seconds writing outputs and state, resume checks, plot, movie",
             },
         });
         Output::new(t, json)
