@@ -935,3 +935,44 @@ fn a_run_with_outputs_movie_writes_a_paraview_collection_frames_and_a_gif() {
     let (code, _, err) = run(&["run", &bad, "--out", &s.s("bad")]);
     assert!(code == 2 && err.contains("outputs.movie"), "{err}");
 }
+
+#[test]
+fn the_program_sweeps_exactly_as_the_library_does() {
+    // What the bench compares against: the library's sweep of the same mesh and options gives
+    // the program's numbers bit for bit (energies, iterations), so the machinery changes nothing.
+    use elastocap_springs::sweep::{SweepOptions, sweep};
+    use elastocap_springs::{Conventions, Material, Model, SpringConstant};
+    let s = Scratch::new("library");
+    let scene = s.write("k.json", KILL_SCENE);
+    ok(&["run", &scene, "--out", &s.s("out")]);
+    let mesh = elastocap_mesh::ball(1.0, 0.35, 1).unwrap();
+    let conv = Conventions {
+        spring_constant: SpringConstant::RestLengthSquared,
+        ..Default::default()
+    };
+    let mut model = Model::new(&mesh, Material::paper(0.4), conv, 1.0).unwrap();
+    let mut x = model.rest_positions().to_vec();
+    let opts = SweepOptions {
+        from: 1.0,
+        to: 0.5,
+        step: 0.025,
+        min_step: 0.025 / 16.0,
+        back: true,
+        ..Default::default()
+    };
+    let recs = sweep(&mut model, &mut x, &opts, |_, _| Ok(())).unwrap();
+    let csv = std::fs::read_to_string(s.path("out/series.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), recs.len());
+    for (r, rec) in rows.iter().zip(&recs) {
+        assert_eq!(r[col("energy")], rec.energies.total().to_string());
+        assert_eq!(r[col("iterations")], rec.iterations.to_string());
+        assert_eq!(r[col("gradient_inf")], rec.report.gradient_inf.to_string());
+    }
+}
