@@ -13,6 +13,8 @@
 set -euo pipefail
 
 cmd=${1:-}
+# The daemons live in sbin, which a non-login shell may lack.
+export PATH=$PATH:/usr/sbin:/sbin
 die() { echo "slurm-test-cluster: $*" >&2; exit 1; }
 
 case "$cmd" in
@@ -70,7 +72,8 @@ socket=$dir/munge/munge.socket
 
 cat >"$conf" <<CONF
 ClusterName=elastocaptest
-SlurmctldHost=$host
+# Addresses pinned to loopback: the host name need not resolve.
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -97,7 +100,7 @@ SlurmdTimeout=30
 InactiveLimit=0
 KillWait=5
 MinJobAge=300
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 NodeHostname=$host CPUs=$cpus State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 

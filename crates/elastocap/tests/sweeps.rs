@@ -629,7 +629,10 @@ fn slurm_missing() -> Option<String> {
         "scontrol",
     ] {
         let found = Command::new("sh")
-            .args(["-c", &format!("command -v {b}")])
+            .args([
+                "-c",
+                &format!("PATH=\"$PATH:/usr/sbin:/sbin\"; command -v {b}"),
+            ])
             .output()
             .is_ok_and(|o| o.status.success());
         if !found {
