@@ -709,15 +709,28 @@ fn read_back(dir: &Path, next: usize) -> anyhow::Result<(String, Vec<Value>)> {
     Ok((csv, steps[..next].to_vec()))
 }
 
-/// The file names for people: the step VTU files as one item, `N step_*.vtu`.
+/// The file names for people: the step VTU files as one item, `N step_*.vtu`, and the movie's
+/// frames as `N frame_*.png`.
 fn short_list(files: &[String]) -> String {
-    let steps = files.iter().filter(|f| is_step_file(f)).count();
+    let kind = |f: &str| {
+        if is_step_file(f) {
+            Some("step_*.vtu")
+        } else if numbered(f, "frame_", ".png").is_some() {
+            Some("frame_*.png")
+        } else {
+            None
+        }
+    };
     let mut out: Vec<String> = Vec::new();
     for f in files {
-        if !is_step_file(f) {
-            out.push(f.clone());
-        } else if out.last().is_none_or(|l| !l.ends_with("step_*.vtu")) {
-            out.push(format!("{steps} step_*.vtu"));
+        match kind(f) {
+            None => out.push(f.clone()),
+            Some(k) => {
+                if out.last().is_none_or(|l| !l.ends_with(k)) {
+                    let n = files.iter().filter(|g| kind(g) == Some(k)).count();
+                    out.push(format!("{n} {k}"));
+                }
+            }
         }
     }
     out.join(", ")
