@@ -979,3 +979,58 @@ fn the_program_sweeps_exactly_as_the_library_does() {
         assert_eq!(r[col("gradient_inf")], rec.report.gradient_inf.to_string());
     }
 }
+
+#[test]
+fn a_grid_killed_while_two_runs_are_in_flight_resumes_to_the_uninterrupted_grid() {
+    let s = Scratch::new("gridkill");
+    let scene = s.write(
+        "g.json",
+        &KILL_SCENE
+            .replace("\"alpha_m\": 0.4", "\"alpha_m\": [0.3, 0.4]")
+            .replace(", \"back\": true", ""),
+    );
+    ok(&["run", &scene, "--out", &s.s("all")]);
+    let part = s.s("part");
+    let args = ["run", &scene, "--out", &part, "--jobs", "2", "--resume"];
+    let mut rng = Rng::new();
+    let first = s.path("part/alpha_m=0.3");
+    let mut mid_run_kills = 0;
+    for _ in 0..2 {
+        let mut child = spawn(&args);
+        let target = rows(&first) + 2 + rng.below(6) as usize;
+        let deadline = Instant::now() + Duration::from_secs(60);
+        while rows(&first) < target.min(19) && Instant::now() < deadline {
+            if child.try_wait().unwrap().is_some() {
+                break;
+            }
+            std::thread::sleep(Duration::from_micros(300));
+        }
+        if child.try_wait().unwrap().is_none() {
+            mid_run_kills += 1;
+        }
+        child.kill().unwrap();
+        child.wait().unwrap();
+        assert_nothing_half_written(&first);
+    }
+    assert_eq!(mid_run_kills, 2);
+    let runs = std::fs::read_to_string(s.path("part/runs.csv")).unwrap();
+    assert!(
+        runs.contains(",false,"),
+        "killed runs are not finished: {runs}"
+    );
+    ok(&args);
+    for f in ["runs.csv", "grid.json"] {
+        assert_eq!(
+            std::fs::read_to_string(s.path("all").join(f)).unwrap(),
+            std::fs::read_to_string(s.path("part").join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    for run in ["alpha_m=0.3", "alpha_m=0.4"] {
+        assert_eq!(
+            csv_without_seconds(&s.path("all").join(run).join("series.csv")),
+            csv_without_seconds(&s.path("part").join(run).join("series.csv")),
+            "{run}"
+        );
+    }
+}
