@@ -60,7 +60,17 @@ for b in munged slurmctld slurmd sbatch squeue sinfo scontrol; do
     command -v "$b" >/dev/null || die "$b not found: install slurm-wlm and munge ($0 install)"
 done
 id munge >/dev/null 2>&1 || die "no munge user: install munge"
-[ -f /etc/munge/munge.key ] || die "no /etc/munge/munge.key: install munge"
+if [ ! -f /etc/munge/munge.key ]; then
+    # Some installs leave the key to the administrator.
+    mkdir -p /etc/munge
+    if command -v mungekey >/dev/null; then
+        mungekey --create --keyfile=/etc/munge/munge.key
+    else
+        dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 status=none
+    fi
+    chown munge: /etc/munge/munge.key
+    chmod 0400 /etc/munge/munge.key
+fi
 
 host=$(hostname -s)
 cpus=$(nproc)
