@@ -79,8 +79,8 @@ enum Cmd {
     },
     /// Error against run time for every method with an accuracy knob; writes docs/error-vs-runtime.md.
     Bench {
-        /// Only these areas (special, dispersion, shape, mesh, springs); the saved report keeps
-        /// the other areas' rows.
+        /// Only these areas (special, dispersion, shape, mesh, springs, sweeps); the saved
+        /// report keeps the other areas' rows.
         areas: Vec<String>,
         /// Fewer repetitions and smaller problems.
         #[arg(long)]

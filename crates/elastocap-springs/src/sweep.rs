@@ -185,6 +185,9 @@ pub struct StepRecord {
     /// step; a fast continuous change does): a snap-through between the previous grid point and
     /// this one.
     pub snap_through: bool,
+    /// The sub-step the sweep carries into the next grid step (what a resumed sweep needs in
+    /// [`SweepStart::sub_step`]).
+    pub next_sub_step: f64,
 }
 
 impl StepRecord {
@@ -270,10 +273,64 @@ pub fn sweep(
     model: &mut Model,
     x: &mut [f64],
     opts: &SweepOptions,
+    on_step: impl FnMut(&StepRecord, &[f64]) -> Result<(), Error>,
+) -> Result<Vec<StepRecord>, Error> {
+    sweep_from(model, x, opts, SweepStart::default(), on_step)
+}
+
+/// Where a resumed sweep starts: the grid index and the sub-step the sweep carried out of the
+/// step before ([`StepRecord::next_sub_step`] of that step).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SweepStart {
+    /// Grid index of the first step to run (0: the whole sweep).
+    pub index: usize,
+    /// The sub-step to start with (ignored when `index` is 0).
+    pub sub_step: f64,
+}
+
+/// [`sweep`] from grid index `start.index` (0 ≤ index ≤ the grid's length; at the length
+/// nothing is left to do), x the state after grid step `index − 1`: resumes an interrupted
+/// sweep.
+///
+/// A sweep carries from one grid step to the next: x, the previous grid λ_m (a function of the
+/// grid), the fitted shape of x and the branch tangent at x (functions of x, recomputed here
+/// the same way), and the sub-step size ([`StepRecord::next_sub_step`], passed in `start`). So
+/// a sweep resumed from the x of step k − 1, saved bit for bit, with that step's
+/// `next_sub_step`, repeats the uninterrupted sweep's steps k, ... exactly, given the same
+/// gauge: pass the uninterrupted run's `opts.newton.fixed` (for a sweep that began at the rest
+/// positions, [`Model::gauge_dofs`] of [`Model::rest_positions`]). When `fixed` is empty, the
+/// gauge is chosen from x itself, as in [`sweep`]. The records' `index` is the grid index.
+///
+/// Errors: as [`sweep`], and an index beyond the grid or a resumed sub-step that is not a
+/// finite number > 0 ([`Error::InvalidInput`], [`Error::InvalidParameter`]).
+pub fn sweep_from(
+    model: &mut Model,
+    x: &mut [f64],
+    opts: &SweepOptions,
+    start: SweepStart,
     mut on_step: impl FnMut(&StepRecord, &[f64]) -> Result<(), Error>,
 ) -> Result<Vec<StepRecord>, Error> {
     opts.validate()?;
     let grid = opts.grid();
+    if start.index > 0 && !(start.sub_step > 0.0 && start.sub_step.is_finite()) {
+        return Err(Error::InvalidParameter {
+            name: "sub_step",
+            value: start.sub_step,
+            allowed: "a finite number > 0 (the previous step's next_sub_step)",
+        });
+    }
+    let start_index = start.index;
+    if start_index > grid.len() {
+        return Err(Error::InvalidInput {
+            what: format!(
+                "sweep start index {start_index} beyond the grid of {} points",
+                grid.len()
+            ),
+        });
+    }
+    if start_index == grid.len() {
+        return Ok(Vec::new());
+    }
     let mut nopts = opts.newton.clone();
     if nopts.fixed.is_empty() {
         nopts.fixed = model.gauge_dofs(x)?;
@@ -288,14 +345,36 @@ pub fn sweep(
     let mut tangent: Option<Vec<f64>> = None;
     let cap = PREDICTOR_CAP * model.edge_mean();
     let mut records = Vec::with_capacity(grid.len());
-    let mut lam = grid[0].0;
+    let mut lam = grid[start_index.saturating_sub(1)].0;
     // No reference shape before the first relaxation: the rest mesh is not a relaxed state.
-    let mut shape: Option<[f64; 3]> = None;
+    let mut shape: Option<[f64; 3]> = if start.index == 0 {
+        None
+    } else {
+        shape_axes(model, x)
+    };
     let jump_floor = opts.step / f64::from(2u32.pow(opts.jump_refinements.min(20)));
     // Size of the next sub-step, carried across grid steps: where the shape changes fast the
     // sweep keeps taking the steps that change it by about half of `max_shape_jump`.
-    let mut h_next = opts.step;
-    for (index, &(target, branch)) in grid.iter().enumerate() {
+    let mut h_next = if start.index == 0 {
+        opts.step
+    } else {
+        start.sub_step
+    };
+    if start.index > 0 {
+        // The tangent predictor of the state we resume from, exactly as the uninterrupted
+        // sweep computed it when it accepted that state.
+        model.set_lambda_m(lam)?;
+        let shift = if want_eig {
+            newton.lowest_eigenvalue_at(model, x)?;
+            newton.factor_shift()
+        } else {
+            Some(newton.factorize_at(model, x)?)
+        };
+        if shift == Some(0.0) {
+            tangent = branch_tangent(model, &mut newton, x, lam)?;
+        }
+    }
+    for (index, &(target, branch)) in grid.iter().enumerate().skip(start.index) {
         let t0 = std::time::Instant::now();
         let mut substeps = 0;
         let mut iterations = 0;
@@ -421,6 +500,7 @@ pub fn sweep(
             inverted_cells: model.inverted_cells(x)?.len(),
             gamma_stress: model_surface_stress(model),
             snap_through: snap,
+            next_sub_step: h_next,
         };
         on_step(&rec, x)?;
         let stop = rec.snap_through && opts.stop_after_snap;

@@ -86,6 +86,10 @@ pub enum Command {
     Mesh(quick::mesh::MeshArgs),
     /// Spring-mesh scene: relax the meshed ball while the activity λ_m falls; CSV, JSON, VTU, plot
     Run(crate::run::RunArgs),
+    /// Join the folders of a grid's shards (`run --shard I/N`) into one grid folder
+    Merge(crate::run::merge::MergeArgs),
+    /// Write (and with --submit, submit) a Slurm job array running a grid's shards, and its merge
+    Slurm(crate::run::slurm::SlurmArgs),
 }
 
 /// A runnable subcommand: computes its result and returns it as text and JSON.
@@ -104,6 +108,8 @@ impl Command {
             Command::Shape(a) => a.run(global),
             Command::Mesh(a) => a.run(global),
             Command::Run(a) => a.run(global),
+            Command::Merge(a) => a.run(global),
+            Command::Slurm(a) => a.run(global),
         }
     }
 }
@@ -153,10 +159,13 @@ fn report(e: &anyhow::Error) -> ExitCode {
     ExitCode::from(exit_status(e))
 }
 
-/// The exit status for an error: [`EXIT_USAGE`] for an [`ArgError`] or a [`SceneError`], else
-/// [`EXIT_RUNTIME`].
+/// The exit status for an error: [`EXIT_USAGE`] for an [`ArgError`], a [`SceneError`] or a
+/// refused output folder ([`crate::run::state::Refused`]), else [`EXIT_RUNTIME`].
 pub fn exit_status(e: &anyhow::Error) -> u8 {
-    if e.downcast_ref::<ArgError>().is_some() || e.downcast_ref::<SceneError>().is_some() {
+    if e.downcast_ref::<ArgError>().is_some()
+        || e.downcast_ref::<SceneError>().is_some()
+        || e.downcast_ref::<crate::run::state::Refused>().is_some()
+    {
         EXIT_USAGE
     } else {
         EXIT_RUNTIME
