@@ -2,4 +2,5 @@
 
 mod ball;
 mod files;
+mod pinned;
 mod solids;
