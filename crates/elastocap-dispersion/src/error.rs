@@ -30,16 +30,24 @@ pub enum Error {
         /// Last residual.
         residual: f64,
     },
-    /// No root was found where one was sought.
+    /// No root was found where one was sought (by this crate's own searches).
     #[error("no root found: {what}")]
     NoRoot {
         /// What was sought, in words.
         what: String,
     },
+    /// The shared root finder of `elastocap-special` found no root: no sign change on its
+    /// bracket ([`elastocap_special::Error::NoBracket`]) or a non-finite function value
+    /// ([`elastocap_special::Error::NonFinite`]). The lower error is kept whole, so a caller
+    /// can match on it and read its fields (the bracket and the function values there).
+    #[error(transparent)]
+    RootFinder(elastocap_special::Error),
 }
 
-/// The shared root finder's failures, in this crate's terms: a missing sign change or a
-/// non-finite function value means no root where one was sought ([`Error::NoRoot`]).
+/// The shared root finder's failures, in this crate's terms: an invalid parameter and a
+/// non-converged iteration map to this crate's variants of the same name; a missing sign change
+/// or a non-finite function value (no root where one was sought) is kept whole in
+/// [`Error::RootFinder`].
 impl From<elastocap_special::Error> for Error {
     fn from(e: elastocap_special::Error) -> Self {
         use elastocap_special::Error as S;
@@ -60,15 +68,60 @@ impl From<elastocap_special::Error> for Error {
                 iterations,
                 residual,
             },
-            S::NoBracket { a, b, fa, fb } => Error::NoRoot {
-                what: format!("sign change in [{a:e}, {b:e}] (f = {fa:e}, {fb:e})"),
-            },
-            S::NonFinite { x, fx } => Error::NoRoot {
-                what: format!("f is not finite at x = {x:e} (f = {fx})"),
-            },
-            other => Error::NoRoot {
-                what: other.to_string(),
-            },
+            other => Error::RootFinder(other),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_bracket_keeps_its_fields() {
+        // x² + 1 has no sign change on [-1, 2]: the shared Brent, run as this crate runs it
+        // (its errors converted by `From`), says so with the bracket and f at its ends.
+        use elastocap_special::roots::{BrentOptions, try_brent};
+        let f = |x: f64| Ok::<f64, Error>(x * x + 1.0);
+        let e = try_brent(f, -1.0, 2.0, BrentOptions::default()).unwrap_err();
+        let lower = elastocap_special::Error::NoBracket {
+            a: -1.0,
+            b: 2.0,
+            fa: 2.0,
+            fb: 5.0,
+        };
+        match &e {
+            Error::RootFinder(elastocap_special::Error::NoBracket { a, b, fa, fb }) => {
+                assert_eq!((*a, *b, *fa, *fb), (-1.0, 2.0, 2.0, 5.0));
+            }
+            other => panic!("expected the wrapped NoBracket, got {other:?}"),
+        }
+        // Transparent: the message is the lower error's own.
+        assert_eq!(e.to_string(), lower.to_string());
+    }
+
+    #[test]
+    fn invalid_parameters_and_non_convergence_keep_their_variants() {
+        let e: Error = elastocap_special::Error::NotConverged {
+            iterations: 7,
+            residual: 0.5,
+        }
+        .into();
+        assert_eq!(
+            e,
+            Error::NotConverged {
+                iterations: 7,
+                residual: 0.5
+            }
+        );
+        let e: Error = elastocap_special::Error::NonFinite {
+            x: 1.0,
+            fx: f64::INFINITY,
+        }
+        .into();
+        assert!(matches!(
+            e,
+            Error::RootFinder(elastocap_special::Error::NonFinite { x, .. }) if x == 1.0
+        ));
     }
 }

@@ -495,18 +495,8 @@ fn rule(order: usize) -> Result<GaussLegendre, Error> {
             allowed: "1..=512",
         });
     }
-    GaussLegendre::new(order).map_err(|e| match e {
-        elastocap_special::Error::NotConverged {
-            iterations,
-            residual,
-        } => Error::NotConverged {
-            iterations,
-            residual,
-        },
-        other => Error::NoSolution {
-            what: format!("Gauss-Legendre rule of order {order}: {other}"),
-        },
-    })
+    // Order validated above; what the rule can still report keeps its structure (`From`).
+    Ok(GaussLegendre::new(order)?)
 }
 
 /// Λ(1/q) = (1/q + √(1 + 1/q²))^{2/3}, the stretch at z = q·a, for q ≥ 0.
