@@ -173,10 +173,10 @@ pub fn critical_end_point_along<M: StrainEnergy>(
         let (mut lam, mut p) = (lam, p);
         let mut last = f64::INFINITY;
         for it in 1..=60 {
-            let (f, f1, f2, ..) = crate::phase::psi(&at(p, l0), lam);
+            let (f, f1, f2, ..) = crate::spinodal::psi(&at(p, l0), lam);
             let d = hp(p);
-            let (fa, fa1, ..) = crate::phase::psi(&at(p + d, l0), lam);
-            let (fb, fb1, ..) = crate::phase::psi(&at(p - d, l0), lam);
+            let (fa, fa1, ..) = crate::spinodal::psi(&at(p + d, l0), lam);
+            let (fb, fb1, ..) = crate::spinodal::psi(&at(p - d, l0), lam);
             let (fp, f1p) = ((fa - fb) / (2.0 * d), (fa1 - fb1) / (2.0 * d));
             let det = f1 * f1p - fp * f2;
             let dl = (f * f1p - fp * f1) / det;
@@ -216,7 +216,7 @@ pub fn critical_end_point_along<M: StrainEnergy>(
     }
     let mut e = make(p);
     e.validate()?;
-    let (_, _, _, _, g, _) = crate::phase::psi(&e, lam);
+    let (_, _, _, _, g, _) = crate::spinodal::psi(&e, lam);
     e.gamma_r = g;
     Ok(CriticalPoint {
         parameter: p,

@@ -206,23 +206,6 @@ impl<M: StrainEnergy> Ellipsoid<M> {
             h: -c[1],
         }
     }
-
-    /// Every local minimiser $\lambda$ of $\tilde F$ on the default interval, ascending
-    /// (see [`crate::MinimaOptions`]); `Err` on invalid parameters or if a refinement fails.
-    pub fn local_minima(&self) -> Result<Vec<f64>, Error> {
-        Ok(self
-            .minima(&crate::MinimaOptions::default())?
-            .minima
-            .iter()
-            .map(|m| m.lambda)
-            .collect())
-    }
-
-    /// All local minima with energies, shapes and the global minimum (see [`crate::MinimaReport`]).
-    pub fn minima(&self, opts: &crate::MinimaOptions) -> Result<crate::MinimaReport, Error> {
-        self.validate()?;
-        crate::minimize::minima(self, opts)
-    }
 }
 
 /// The Mooney–Rivlin ellipsoid of Eq. NonlinearFreeEnergy (Methods normalisation):
@@ -325,17 +308,6 @@ macro_rules! delegate {
             /// See [`Ellipsoid::landau`].
             pub fn landau(&self) -> Landau {
                 self.ellipsoid().landau()
-            }
-            /// Every local minimiser, ascending; see [`Ellipsoid::local_minima`].
-            pub fn local_minima(&self) -> Result<Vec<f64>, Error> {
-                self.ellipsoid().local_minima()
-            }
-            /// See [`Ellipsoid::minima`].
-            pub fn minima(
-                &self,
-                opts: &crate::MinimaOptions,
-            ) -> Result<crate::MinimaReport, Error> {
-                self.ellipsoid().minima(opts)
             }
         }
     };

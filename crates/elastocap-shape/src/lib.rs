@@ -26,6 +26,7 @@ mod material;
 mod minimize;
 mod near_critical;
 mod phase;
+mod spinodal;
 mod tps;
 
 pub use critical::{
@@ -40,7 +41,8 @@ pub use error::Error;
 pub use material::{Gent, MooneyRivlin, NeoHookean, StrainEnergy, UniaxialStretch};
 pub use minimize::{MinimaOptions, MinimaReport, Minimum, Shape};
 pub use phase::{
-    LineKind, LinePoint, NEAR_CRITICAL_GAP, Phase, PhaseGrid, TraceOptions, TransitionLine, Window,
-    first_order_point, minima_along_gamma, phase_grid, spinodal_point, transition_lines,
+    LineEnd, LineKind, LinePoint, NEAR_CRITICAL_GAP, Phase, PhaseGrid, TraceOptions,
+    TransitionLine, Window, first_order_point, minima_along_gamma, phase_grid, transition_lines,
 };
+pub use spinodal::spinodal_point;
 pub use tps::{Scalar, Tps};

@@ -9,7 +9,7 @@
 
 use crate::material::StrainEnergy;
 use crate::tps::Tps;
-use crate::{Ellipsoid, Error};
+use crate::{Ellipsoid, Error, GentEllipsoid, MooneyRivlinEllipsoid};
 
 /// Settings of the minimiser; `Default` is the contract's interval $[0.02, 50]$.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -357,6 +357,44 @@ pub(crate) fn minima<M: StrainEnergy>(
     let roots = stationary_points(nodes, &eval, opts, &mut iters)?;
     Ok(report(&roots, e.lambda0, ends, opts, iters))
 }
+
+/// The minimiser as methods of the bodies (here, not in `ellipsoid`, so that the energy does
+/// not depend on its minimiser).
+impl<M: StrainEnergy> Ellipsoid<M> {
+    /// Every local minimiser $\lambda$ of $\tilde F$ on the default interval, ascending
+    /// (see [`MinimaOptions`]); `Err` on invalid parameters or if a refinement fails.
+    pub fn local_minima(&self) -> Result<Vec<f64>, Error> {
+        Ok(self
+            .minima(&MinimaOptions::default())?
+            .minima
+            .iter()
+            .map(|m| m.lambda)
+            .collect())
+    }
+
+    /// All local minima with energies, shapes and the global minimum (see [`MinimaReport`]).
+    pub fn minima(&self, opts: &MinimaOptions) -> Result<MinimaReport, Error> {
+        self.validate()?;
+        minima(self, opts)
+    }
+}
+
+macro_rules! delegate_minima {
+    ($($t:ty),*) => {$(
+        impl $t {
+            /// Every local minimiser, ascending; see [`Ellipsoid::local_minima`].
+            pub fn local_minima(&self) -> Result<Vec<f64>, Error> {
+                self.ellipsoid().local_minima()
+            }
+            /// See [`Ellipsoid::minima`].
+            pub fn minima(&self, opts: &MinimaOptions) -> Result<MinimaReport, Error> {
+                self.ellipsoid().minima(opts)
+            }
+        }
+    )*};
+}
+
+delegate_minima!(MooneyRivlinEllipsoid, GentEllipsoid);
 
 /// Minimum of $\tilde F$ near `guess` by damped Newton on $\tilde F'$ (used by continuation).
 ///
