@@ -1,6 +1,7 @@
 //! Element quality and mesh statistics.
 
-use crate::mesh::{TetMesh, cross, dot, norm, sub};
+use crate::mesh::TetMesh;
+use crate::vec3::{cross, dot, norm, sub};
 
 /// A tetrahedron is a sliver (nearly flat) when its smallest dihedral angle is below this, in
 /// degrees. 10° is stricter than the 5° often used in the literature (TetGen's `-q` bound on

@@ -1,5 +1,6 @@
 //! The ball mesh of the paper's Methods ("Microscopic Model"): topology, geometry, statistics.
 
+use elastocap_mesh::vec3::{cross, dot, norm, sub};
 use elastocap_mesh::{
     Error, MeshOptions, SLIVER_DIHEDRAL_DEG, Solid, TetMesh, ball, mesh_solid_with,
 };
@@ -7,23 +8,6 @@ use std::f64::consts::PI;
 
 /// Double-precision unit roundoff.
 const EPS: f64 = f64::EPSILON;
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
 
 fn paper_ball() -> TetMesh {
     ball(1.0, 0.2, 2024).unwrap()

@@ -90,5 +90,11 @@ fn meshes_are_bit_identical_for_a_seed() {
         assert_eq!(got, want, "{solid:?} at a = {edge}, seed {seed}");
         assert_eq!(r.interior_vertices, nv - r.boundary_vertices);
         assert_eq!((r.slivers_after, r.off_target_after), (0, 0), "{solid:?}");
+        // The stage fields added with the split: a sphere has no feature points, the other
+        // solids do; the first triangulation has cells of every vertex.
+        let ball = matches!(solid, Solid::Ball { .. });
+        assert_eq!(r.feature_vertices == 0, ball, "{solid:?}");
+        assert!(r.feature_vertices <= r.boundary_vertices);
+        assert!(r.delaunay_cells >= nv && r.smoothing_moves > 0, "{r:?}");
     }
 }
