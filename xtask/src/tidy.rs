@@ -11,6 +11,15 @@
 //!   every library, `elastocap-plot` and the application crates.
 //!
 //! Nothing depends on `xtask` or on the `elastocap` program.
+//!
+//! Source rules, over every Rust file of the workspace:
+//! - file size ([`size`]): no file over 700 lines without a `//! Size: <reason>` line at its
+//!   top (or, until its owner writes one, an entry in [`size::ALLOW`]);
+//! - module cycles ([`modules`]): no two modules of a crate depend on each other, directly or
+//!   through others.
+
+pub mod modules;
+pub mod size;
 
 use anyhow::{Context, bail};
 use serde_json::Value;
@@ -84,7 +93,8 @@ pub fn run() -> anyhow::Result<()> {
         );
     }
     let meta: Value = serde_json::from_slice(&out.stdout)?;
-    let violations = check(&meta);
+    let mut violations = check(&meta);
+    violations.extend(check_sources(&meta)?);
     if violations.is_empty() {
         println!("tidy: ok");
         Ok(())
@@ -94,6 +104,63 @@ pub fn run() -> anyhow::Result<()> {
         }
         bail!("{} tidy violation(s)", violations.len())
     }
+}
+
+/// The source rules ([`size`], [`modules`]) on the workspace of `meta`.
+fn check_sources(meta: &Value) -> anyhow::Result<Vec<String>> {
+    let root = std::path::PathBuf::from(
+        meta["workspace_root"]
+            .as_str()
+            .context("cargo metadata without workspace_root")?,
+    );
+    let rel = |p: &std::path::Path| {
+        p.strip_prefix(&root)
+            .unwrap_or(p)
+            .to_string_lossy()
+            .replace('\\', "/")
+    };
+    let mut files = Vec::new();
+    for p in size::sources(&root) {
+        let src = std::fs::read_to_string(&p).with_context(|| p.display().to_string())?;
+        files.push((rel(&p), src));
+    }
+    let mut v = size::check(&files, size::ALLOW);
+    let mut roots = std::collections::BTreeSet::new();
+    let mut allowed_seen = std::collections::BTreeSet::new();
+    for p in meta["packages"].as_array().into_iter().flatten() {
+        let name = p["name"].as_str().unwrap_or("");
+        for t in p["targets"].as_array().into_iter().flatten() {
+            let (Some(src), Some(target)) = (t["src_path"].as_str(), t["name"].as_str()) else {
+                continue;
+            };
+            if roots.insert(src.to_string()) {
+                let kind = t["kind"][0].as_str().unwrap_or("target");
+                let label = format!("{name} ({kind} {target})");
+                for c in modules::cycles(&label, std::path::Path::new(src), &rel) {
+                    let key = (name, c.parent.join("::"), c.members.join(", "));
+                    match modules::ALLOW
+                        .iter()
+                        .position(|a| (a.0, a.1.to_string(), a.2.to_string()) == key)
+                    {
+                        Some(i) => {
+                            allowed_seen.insert(i);
+                        }
+                        None => v.push(c.message),
+                    }
+                }
+            }
+        }
+    }
+    for (i, a) in modules::ALLOW.iter().enumerate() {
+        if !allowed_seen.contains(&i) {
+            v.push(format!(
+                "{}: tidy's cycle allow-list names the cycle {} under `{}`, which is gone; \
+                 remove the entry",
+                a.0, a.2, a.1
+            ));
+        }
+    }
+    Ok(v)
 }
 
 fn check(meta: &Value) -> Vec<String> {
