@@ -4,7 +4,7 @@
 //! are not reproduced. A small script on the page records, in `<body data-…>` attributes, how
 //! many images loaded and every error event, for the headless-browser test.
 
-use crate::reproduce::{Outcome, SceneRun};
+use crate::outcome::{Outcome, SceneRun};
 use crate::scenes;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

@@ -10,6 +10,7 @@ pub mod browser;
 pub mod cache;
 pub mod ctx;
 pub mod gallery;
+pub mod outcome;
 pub mod plot;
 pub mod reproduce;
 pub mod scenes;

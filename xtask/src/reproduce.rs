@@ -2,6 +2,7 @@
 //! outputs whose inputs did not change, keeps going when one fails, prints a summary and writes
 //! the gallery (`<out>/index.html`).
 
+pub use crate::outcome::{Outcome, SceneRun};
 use crate::{cache, ctx, gallery, scenes};
 use anyhow::bail;
 use std::path::{Path, PathBuf};
@@ -24,43 +25,6 @@ pub struct Opts {
     pub force: bool,
     /// Scenes run at once (default: the cores available).
     pub jobs: Option<usize>,
-}
-
-/// How a scene's outputs came about.
-#[derive(Debug, Clone)]
-pub enum Outcome {
-    /// Computed now.
-    Computed {
-        /// Run time, seconds.
-        seconds: f64,
-    },
-    /// Reused from an earlier run.
-    Reused {
-        /// Run time of the run that made the outputs, seconds.
-        seconds: f64,
-        /// Commit of that run.
-        commit: Option<String>,
-    },
-    /// Failed.
-    Failed {
-        /// Why.
-        error: String,
-    },
-}
-
-/// One scene's result.
-#[derive(Debug, Clone)]
-pub struct SceneRun {
-    /// Scene name.
-    pub name: &'static str,
-    /// The paper figure.
-    pub figure: &'static str,
-    /// One line on what it shows.
-    pub about: &'static str,
-    /// Computed, reused or failed.
-    pub outcome: Outcome,
-    /// Files written (or reused), sidecar included.
-    pub files: Vec<PathBuf>,
 }
 
 /// Runs the selected scenes; errors when a name is unknown or any scene failed (after all ran

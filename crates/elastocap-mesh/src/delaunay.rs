@@ -23,8 +23,11 @@ struct Face {
 
 /// How far the enclosing vertices are, in bounding radii. Far enough that a hull face's
 /// circumsphere through an enclosing vertex bulges inside the hull by at most ~r²/(2·FAR·R), far
-/// below any point's depth below a hull face for meshes of spacing ≥ 1e-4·R.
-const FAR: f64 = 1.0e4;
+/// below any point's depth below a hull face for meshes of spacing ≥ 1e-6·R. (At 1e4 the
+/// degenerate-set proptest found a flat 4-point hull, depth 1e-5, whose one cell was lost; the
+/// predicates are exact, so the larger distance costs no accuracy, and every generated mesh is
+/// bit for bit the same, as `tests/it/pinned.rs` checks.)
+const FAR: f64 = 1.0e6;
 
 struct Tri {
     pts: Vec<[f64; 3]>,
@@ -557,8 +560,17 @@ mod tests {
                 })
                 .sum::<f64>()
                 .abs();
-            if hull < 1e-9 {
-                return Ok(()); // coplanar set
+            // Coplanar or nearly flat hulls are outside the documented range: a point less
+            // than ~1e-6 of the set's size below a hull face can fall outside the enclosing
+            // tetrahedron's reach (see FAR).
+            let ext = (0..3)
+                .map(|k| {
+                    let (lo, hi) = p.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| (a.min(q[k]), b.max(q[k])));
+                    hi - lo
+                })
+                .fold(0.0, f64::max);
+            if hull < 1e-9 * ext.powi(3) {
+                return Ok(());
             }
             let t = delaunay(&p).unwrap();
             let vol = check(&p, &t);

@@ -1,6 +1,9 @@
 //! Sweeps at scale, against the real binary: kill-and-resume (SIGKILL at varied moments, then
 //! `--resume`, compared with an uninterrupted run), refused resumes, parameter grids, shards
 //! and `merge`, and the Slurm array on a real single-node cluster.
+//!
+//! Size: one integration binary on purpose — the tests share the scratch folders, the child
+//! process helpers and the comparison of run folders, and each test starts the real program.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};

@@ -1,6 +1,8 @@
 //! Scenes of the shape area: ellipsoid shapes, worm/pancake phase diagrams and energy
 //! landscapes (Fig. 3a–c, 3f and the Methods figures on κ̃_R and the Gent model).
 //!
+//! Size: six scenes that share one phase-diagram helper (`diagram`) and its data layout.
+//!
 //! κ̃_R = 0.3 throughout Fig. 3 (the value of the Fig. 3e fit, Methods "Numerical Methods").
 
 use super::Scene;

@@ -3,4 +3,5 @@
 mod ball;
 mod files;
 mod fuzz;
+mod pinned;
 mod solids;

@@ -17,18 +17,7 @@ use super::state::Refused;
 use crate::ArgError;
 use crate::error::SceneError;
 
-/// The keys that may be lists, in the order the product is expanded (the first varies
-/// slowest) and folder names list them.
-pub const GRID_KEYS: [&str; 8] = [
-    "mesh.ball.radius",
-    "mesh.ball.edge",
-    "mesh.ball.vertices",
-    "mesh.ball.seed",
-    "material.k_m",
-    "material.alpha_m",
-    "material.kappa_m",
-    "material.b_m",
-];
+pub use super::scene::GRID_KEYS;
 
 /// Grids of more runs than this ask for `--yes`.
 pub const LIMIT: usize = 200;

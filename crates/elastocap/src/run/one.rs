@@ -1,6 +1,10 @@
 //! One run of a scene in one folder: the engine behind `elastocap run` for a single scene and
 //! for every run of a grid. Writes each finished step at once (through [`super::atomic`]),
 //! keeps what `--resume` needs in `state/` ([`super::state`]), and resumes from it.
+//!
+//! Size: the step writer, the resume checks and the final outputs share one run's open state
+//! (files written so far, the state record, the timing of the machinery); split, they would pass
+//! it all around.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

@@ -8,6 +8,19 @@
 
 use std::path::{Path, PathBuf};
 
+/// The keys that may be lists, in the order the product is expanded (the first varies
+/// slowest) and folder names list them.
+pub const GRID_KEYS: [&str; 8] = [
+    "mesh.ball.radius",
+    "mesh.ball.edge",
+    "mesh.ball.vertices",
+    "mesh.ball.seed",
+    "material.k_m",
+    "material.alpha_m",
+    "material.kappa_m",
+    "material.b_m",
+];
+
 use anyhow::Context as _;
 use elastocap_springs::solve::NewtonOptions;
 use elastocap_springs::sweep::SweepOptions;
@@ -388,7 +401,7 @@ impl Scene {
                 format!(
                     "a JSON array, where the scene expects an object or a single value (lists \
                      are allowed only for the grid parameters {})",
-                    super::grid::GRID_KEYS.join(", ")
+                    GRID_KEYS.join(", ")
                 ),
             )
             .into());
