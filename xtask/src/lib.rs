@@ -6,6 +6,7 @@
 #![warn(missing_docs)]
 
 pub mod bench;
+pub mod claims;
 pub mod ctx;
 pub mod plot;
 pub mod scenes;
@@ -77,6 +78,8 @@ enum Cmd {
     },
     /// Check the workspace's structural rules (dependency direction, no plotting in libraries).
     Tidy,
+    /// Write docs/results.md, the table of the paper's claims (tests/data/claims.json).
+    Claims,
     /// fmt, clippy, test, doc, tidy, regress and reproduce --quick in one go.
     Ci,
 }
@@ -129,6 +132,7 @@ pub fn run_cli() -> anyhow::Result<()> {
             }
         }
         Cmd::Tidy => tidy::run(),
+        Cmd::Claims => claims::run(),
         Cmd::Ci => ci(),
     }
 }

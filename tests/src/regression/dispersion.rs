@@ -62,6 +62,11 @@ fn planar_checks() -> Vec<(&'static str, CheckFn)> {
         ("planar.compressible.q_star.m4", || {
             Ok(planar::compressible_critical_point(4.0).map_err(s)?.0)
         }),
+        ("planar.q_star_l_kappa", || {
+            // q* l_κ = q̃*_γ (κ̃*_γ)^{1/3}: the main text's q* = 1/l_κ.
+            let (q, k) = planar::critical_point();
+            Ok(q * k.cbrt())
+        }),
     ]
 }
 
@@ -115,6 +120,22 @@ fn sphere_checks() -> Vec<(&'static str, CheckFn)> {
             sphere::compressible_mode(2, 0.0, 3.5 - 4.0 / 3.0, &sphere::SolveOptions::default())
                 .map(|m| m.omega.re)
                 .map_err(s)
+        }),
+        // The R → ∞ limit of the first unstable mode at κ̃_R = 2e-9 (l* = 793): the half-space
+        // threshold |γ̃_R| → 3κ̃_R^{1/3} (Fig. 2d), q̃* = l*|γ̃_R| → 3, q* l_κ = l*κ̃_R^{1/3} → 1.
+        ("sphere.planar_limit.gamma_over_kappa_cube_root", || {
+            let k = 2e-9f64;
+            let (_, g) = sphere::first_unstable_mode(k).map_err(s)?;
+            Ok(-g / k.cbrt())
+        }),
+        ("sphere.planar_limit.q_star", || {
+            let (l, g) = sphere::first_unstable_mode(2e-9).map_err(s)?;
+            Ok(-g * f64::from(l))
+        }),
+        ("sphere.planar_limit.q_l_kappa", || {
+            let k = 2e-9f64;
+            let (l, _) = sphere::first_unstable_mode(k).map_err(s)?;
+            Ok(f64::from(l) * k.cbrt())
         }),
         ("sphere.omega2.l1000_active", || {
             sphere::omega(1000, -0.003, 0.0)

@@ -109,6 +109,28 @@ fn cylinder_checks() -> Vec<(&'static str, CheckFn)> {
                 .map(|f| f.exponent)
                 .map_err(|e| e.to_string())
         }),
+        ("shape.cone.radius_exponent", || {
+            // Secant slope of ln R against ln z over z ∈ [1e-8, 1e-6]·a (a = l_γ/(4θ)): 4/3.
+            let cone = Cone::new(0.1, 1.0);
+            let a = cone.tip_length();
+            let (z1, z2) = (1e-8 * a, 1e-6 * a);
+            let r1 = cone.deformed_radius(z1).map_err(|e| e.to_string())?;
+            let r2 = cone.deformed_radius(z2).map_err(|e| e.to_string())?;
+            Ok((r2 / r1).ln() / (z2 / z1).ln())
+        }),
+        ("shape.cone.height_exponent", || {
+            // Secant slope of ln Z against ln z over the same window: 1/3 (Eq. Zintermsofz).
+            let cone = Cone::new(0.1, 1.0);
+            let a = cone.tip_length();
+            let (z1, z2) = (1e-8 * a, 1e-6 * a);
+            let h1 = cone
+                .deformed_height(z1, DEFAULT_ORDER)
+                .map_err(|e| e.to_string())?;
+            let h2 = cone
+                .deformed_height(z2, DEFAULT_ORDER)
+                .map_err(|e| e.to_string())?;
+            Ok((h2 / h1).ln() / (z2 / z1).ln())
+        }),
         ("shape.cusp_prefactor", || {
             // C in Z = C θ⁻¹ l_γ^{3/4} R^{1/4}, same fit as shape.cusp_exponent.
             let cone = Cone::new(0.1, 1.0);

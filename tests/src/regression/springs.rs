@@ -64,6 +64,14 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
             // κ̃_R = κ/(μR³) with κ by Eq. kappamtokappa and μ ~ k_m/a³ (Eq. DimensionalAnalysis).
             Ok(paper_kappa(2.5) / dimensional_mu(0.013, A))
         }),
+        ("springs.mu_estimate", || {
+            // μ ~ k_m/a³ (Eq. DimensionalAnalysis) with the paper's k_m = 0.013, a = 0.2.
+            Ok(dimensional_mu(0.013, A))
+        }),
+        ("springs.kappa_estimate", || {
+            // κ = κ_m/(2√3) (Eq. kappamtokappa) with the paper's κ_m = 2.5.
+            Ok(paper_kappa(2.5))
+        }),
         ("springs.mu_measured", || {
             let m = measure_moduli(
                 &paper_ball()?,
