@@ -4,9 +4,11 @@
 //! Each entry of `claims.json` ([`Claim`]) says what the paper claims, where, the value it prints,
 //! and what guards our side of it: a regression id (our value is that check's expected value, so
 //! the table cannot drift from the code) and/or a `cargo test` named `path::test_name`. "ours"
-//! and "difference" are not stored: they come from the linked regression. A claim with a test but
-//! no regression may carry an `ours` string instead (quoted from the test or from
-//! `docs/springs.md`, with its source in the note).
+//! and "difference" are not stored: they come from the linked regression. A claim without a
+//! regression may carry an `ours` string instead: a value quoted from its test or from
+//! `docs/springs.md` (the note names the source), or the corrected formula of a claim found
+//! wrong. An optional `paper_tol` widens the agreement test for values the paper prints rounded
+//! ("≈ 0.72") or as a limit reached only asymptotically.
 //!
 //! [`validate`] checks every entry against the regression file, the scene list, the headings of
 //! `docs/paper-corrections.md` and the test functions in the tree, and that each status agrees
@@ -196,7 +198,8 @@ pub struct Claim {
     pub scene: Option<String>,
     /// Short reason or context.
     pub note: String,
-    /// Our value in words, for a claim without a regression (optional).
+    /// Our value in words, for a claim without a regression: quoted from its test or from
+    /// `docs/springs.md`, or the corrected formula (optional).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ours: Option<String>,
     /// How far ours may lie from `paper_value` and still agree, for values the paper prints
@@ -498,7 +501,8 @@ fn render_table(claims: &[Claim], entries: &[regression::Entry]) -> String {
          **ours** is the expected value of the linked regression check in \
          `tests/data/regression.json`, which `cargo xtask regress` recomputes from the code and \
          requires within the tolerance shown after ± (omitted where below 1e-6 relative); rows \
-         without a regression quote the test or `docs/springs.md`, as the note says. \
+         without a regression quote the test or `docs/springs.md` (as the note says) or, for \
+         a formula found wrong, give the corrected one. \
          **difference** is ours − paper (relative in brackets). **reproduced**: a regression or test checks our value against the \
          paper's within a stated tolerance (for values the paper prints rounded or as a \
          scaling, the tolerance in the note); **differs**: we get another value and know why; \
