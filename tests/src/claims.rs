@@ -114,6 +114,7 @@ pub const LOCATIONS: &[&str] = &[
     "Eq. EllipsoidTaylor",
     "Eq. Location",
     "Eq. EllipsoidLandau",
+    "Methods, Landau coefficients",
     "Methods, Gent",
     "Eq. Gent",
     "Eq. GentExpansion",
