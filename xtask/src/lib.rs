@@ -8,6 +8,7 @@
 pub mod bench;
 pub mod browser;
 pub mod cache;
+pub mod claims;
 pub mod ctx;
 pub mod gallery;
 pub mod outcome;
@@ -99,6 +100,8 @@ enum Cmd {
     },
     /// Check the workspace's structural rules (dependency direction, no plotting in libraries).
     Tidy,
+    /// Write docs/results.md, the table of the paper's claims (tests/data/claims.json).
+    Claims,
     /// Run `.ci/run` (fmt, clippy, tests, docs, tidy, regress, reproduce --quick, the
     /// gallery in a browser) without installing anything.
     Ci,
@@ -179,6 +182,7 @@ pub fn run_cli() -> anyhow::Result<()> {
             }
         }
         Cmd::Tidy => tidy::run(),
+        Cmd::Claims => claims::run(),
         Cmd::Ci => ci(),
     }
 }
