@@ -17,6 +17,7 @@
 //!
 //! NaN in any argument gives NaN out; nothing here panics.
 
+use crate::debye;
 use crate::scale::{exponent, ldexp, mul_exp2, mul_exp2_c};
 use num_complex::Complex64;
 
@@ -112,6 +113,9 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         let (jl, _) = forward_c(l, z, j0s, j1s);
         return mul_exp2_c(jl, ay, 0);
     }
+    if let Some(v) = debye_any(l, z) {
+        return v;
+    }
     let r = ratio_cf_c(l, z);
     let (f0, f1, e) = backward_c(l, z, r);
     let m = if big_c(j0s) >= big_c(j1s) {
@@ -120,6 +124,18 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         cdiv(j1s, f1)
     };
     mul_exp2_c(m, ay, -e)
+}
+
+/// The Debye expansion at any `z`, through `j_l(−z) = (−1)^l j_l(z)` and
+/// `j_l(z̄) = conj j_l(z)` (exact in floating point).
+fn debye_any(l: u32, z: Complex64) -> Option<Complex64> {
+    let flip = z.re < 0.0;
+    let zq0 = if flip { -z } else { z };
+    let conj = zq0.im < 0.0;
+    let zq = if conj { zq0.conj() } else { zq0 };
+    let v = debye::jn_first_quadrant(l, zq)?;
+    let v = if conj { v.conj() } else { v };
+    Some(if flip && l % 2 == 1 { -v } else { v })
 }
 
 /// Ratio `j_{l+1}(z)/j_l(z)` of consecutive spherical Bessel functions.

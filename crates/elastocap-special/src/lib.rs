@@ -20,6 +20,9 @@
 #![warn(missing_docs)]
 
 pub mod bessel;
+mod debye;
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+mod debye_coeffs;
 pub mod ellipsoid;
 mod error;
 pub mod harmonics;
