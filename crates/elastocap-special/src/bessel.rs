@@ -29,6 +29,9 @@ const TINY: f64 = 1e-300;
 /// `e^{l²/|z|}` (measured: 2e-16 at l²/|z| = 1, 1.5e-15 at 4, 2e-13 at 9 on z = 100i), so 2
 /// keeps the gain below e² ≈ 7.
 const FORWARD_GAIN: f64 = 2.0;
+/// Below this `|z|²` the continued fraction (`O(l + |z|)`) is cheaper than a Miller start from
+/// the Debye expansion at a distant order.
+const MILLER_MIN_ABS2: f64 = 400.0;
 
 /// `2k + 1` in floating point (no u32 overflow for huge `l`).
 #[inline]
@@ -133,7 +136,26 @@ fn debye_any(l: u32, z: Complex64) -> Option<Complex64> {
     let zq0 = if flip { -z } else { z };
     let conj = zq0.im < 0.0;
     let zq = if conj { zq0.conj() } else { zq0 };
-    let v = debye::jn_first_quadrant(l, zq)?;
+    let v = debye::jn_first_quadrant(l, zq).or_else(|| {
+        if zq.norm_sqr() >= MILLER_MIN_ABS2 {
+            debye::miller_first_quadrant(l, zq)
+        } else {
+            None
+        }
+    })?;
+    // Exact symmetries on the axes: j_l is real on the real axis and i^l·real on the imaginary
+    // axis (the expansion leaves a rounding-level residue in the other component).
+    let v = if zq.im == 0.0 {
+        Complex64::new(v.re, 0.0)
+    } else if zq.re == 0.0 {
+        if l % 2 == 0 {
+            Complex64::new(v.re, 0.0)
+        } else {
+            Complex64::new(0.0, v.im)
+        }
+    } else {
+        v
+    };
     let v = if conj { v.conj() } else { v };
     Some(if flip && l % 2 == 1 { -v } else { v })
 }

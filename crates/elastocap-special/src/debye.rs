@@ -54,12 +54,24 @@ fn quick_two_sum(a: f64, b: f64) -> Dd {
     }
 }
 
+/// Veltkamp's split `a = hi + lo` with 26-bit halves (no FMA needed: without a `target-cpu`
+/// flag `f64::mul_add` is a library call, far slower than these few operations).
+#[inline]
+fn split(a: f64) -> (f64, f64) {
+    let t = 134217729.0 * a; // 2^27 + 1
+    let hi = t - (t - a);
+    (hi, a - hi)
+}
+
+/// `a·b = hi + lo` exactly (Dekker), for `|a|, |b| < 2^996`.
 #[inline]
 fn two_prod(a: f64, b: f64) -> Dd {
     let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
     Dd {
         hi: p,
-        lo: a.mul_add(b, -p),
+        lo: ((ah * bh - p) + ah * bl + al * bh) + al * bl,
     }
 }
 
@@ -103,6 +115,48 @@ impl Dd {
     }
 }
 
+/// `1/(2n+1)`, `n = 1..=12` (the `atanh` series).
+const INV_ODD: [f64; 12] = [
+    1.0 / 3.0,
+    1.0 / 5.0,
+    1.0 / 7.0,
+    1.0 / 9.0,
+    1.0 / 11.0,
+    1.0 / 13.0,
+    1.0 / 15.0,
+    1.0 / 17.0,
+    1.0 / 19.0,
+    1.0 / 21.0,
+    1.0 / 23.0,
+    1.0 / 25.0,
+];
+
+/// `Σ_{n=1}^{N} c_n v^n` by Estrin's scheme (short dependency chains), `c = INV_ODD` with
+/// alternating signs if `alt`.
+#[inline]
+fn odd_series(v: f64, n: usize, alt: bool) -> f64 {
+    let c = |i: usize| {
+        if alt && i % 2 == 0 {
+            -INV_ODD[i]
+        } else {
+            INV_ODD[i]
+        }
+    };
+    // pairs (c_i + c_{i+1} v), then combine with v², v⁴, v⁸.
+    let v2 = v * v;
+    let v4 = v2 * v2;
+    let v8 = v4 * v4;
+    let pair = |i: usize| {
+        let a = if i < n { c(i) } else { 0.0 };
+        let b = if i + 1 < n { c(i + 1) } else { 0.0 };
+        a + b * v
+    };
+    let q0 = pair(0) + pair(2) * v2;
+    let q1 = pair(4) + pair(6) * v2;
+    let q2 = pair(8) + pair(10) * v2;
+    v * ((q0 + q1 * v4) + q2 * v8)
+}
+
 /// `ln x` for a finite positive normal double, to ~1e-19 relative.
 fn ln_dd(x: f64) -> Dd {
     let mut k = exponent(x);
@@ -111,20 +165,19 @@ fn ln_dd(x: f64) -> Dd {
         f *= 0.5;
         k += 1;
     }
-    // u = (f − 1)/(f + 1), |u| ≤ 0.1716; ln f = 2 atanh u = 2u (1 + u²/3 + u⁴/5 + …).
-    let u = Dd::new(f - 1.0).div(two_sum(f, 1.0));
-    let u2 = u.hi * u.hi;
-    // Σ_{n=1}^{12} u^{2n}/(2n+1): remainder < u^26/27 < 1e-21.
-    let mut t: f64 = 1.0 / 25.0;
-    for n in (1..12).rev() {
-        t = t.mul_add(u2, 1.0 / f64::from(2 * n + 1));
-    }
-    let t = t * u2;
+    // u = (f − 1)/(f + 1), |u| ≤ 0.1716; ln f = 2 atanh u = 2u (1 + u²/3 + u⁴/5 + …);
+    // Σ_{n=1}^{12} u^{2n}/(2n+1) leaves < u^26/27 < 1e-21.
+    let num = f - 1.0;
+    let den = two_sum(f, 1.0);
+    let uh = num / den.hi;
+    let t = odd_series(uh * uh, 12, false);
+    // u = uh + ul exactly to first order: ul = (num − uh·den)/den.
+    let ul = Dd::new(num).sub(den.mul_f(uh)).hi / den.hi;
     let lnf = Dd {
-        hi: 2.0 * u.hi,
-        lo: 2.0 * u.lo,
+        hi: 2.0 * uh,
+        lo: 2.0 * ul,
     }
-    .add(Dd::new(2.0 * u.hi * t));
+    .add(Dd::new(2.0 * uh * t));
     let kf = k as f64;
     let kl = two_prod(kf, LN2.0);
     Dd {
@@ -134,33 +187,45 @@ fn ln_dd(x: f64) -> Dd {
     .add(lnf)
 }
 
-/// `atan v` for `0 ≤ v ≤ 1` (double-double), to ~1e-19 relative.
-fn atan_dd01(v: Dd) -> Dd {
-    let j = (v.hi * 8.0).round().clamp(0.0, 8.0);
-    let c = j / 8.0;
-    // r = (v − c)/(1 + v c), |r| ≤ 1/16.
-    let num = v.add(Dd::new(-c));
-    let den = Dd::new(1.0).add(v.mul_f(c));
-    let r = num.div(den);
-    let r2 = r.hi * r.hi;
-    // atan r = r (1 − r²/3 + r⁴/5 − …); 9 terms: remainder < r^20/21 < 1e-25.
-    let mut t: f64 = -1.0 / 19.0;
-    for n in (1..9).rev() {
-        let s = if n % 2 == 1 { -1.0 } else { 1.0 };
-        t = t.mul_add(r2, s / f64::from(2 * n + 1));
-    }
-    let t = t * r2;
-    let (ah, al) = ATAN_J8[j as usize];
-    Dd { hi: ah, lo: al }.add(r).add(Dd::new(r.hi * t))
+/// `atan(y/x)` for `0 ≤ y ≤ x`, `x > 0` (double-double), to ~1e-19 relative.
+fn atan_dd01(y: Dd, x: Dd) -> Dd {
+    let j = ((y.hi / x.hi) * 8.0 + 0.5) as usize;
+    let j = j.min(8);
+    let c = j as f64 / 8.0;
+    // r = (y − c x)/(x + c y) = tan(θ − atan c), |r| ≤ 1/16.
+    let num = y.sub(x.mul_f(c));
+    let den = x.add(y.mul_f(c));
+    let rh = num.hi / den.hi;
+    // atan r = r (1 − r²/3 + r⁴/5 − …); 9 terms leave < r^20/21 < 1e-25.
+    let t = odd_series(rh * rh, 9, true);
+    let rl = num.sub(den.mul_f(rh)).hi / den.hi;
+    let (ah, al) = ATAN_J8[j];
+    Dd { hi: ah, lo: al }
+        .add(Dd { hi: rh, lo: rl })
+        .add(Dd::new(rh * t))
 }
 
 /// `atan2(y, x)` for `x, y ≥ 0` not both 0 (double-double), in `[0, π/2]`.
 fn atan2_dd_q1(y: Dd, x: Dd) -> Dd {
     if y.hi <= x.hi {
-        atan_dd01(y.div(x))
+        atan_dd01(y, x)
     } else {
         let (h, l) = HALF_PI;
-        Dd { hi: h, lo: l }.sub(atan_dd01(x.div(y)))
+        Dd { hi: h, lo: l }.sub(atan_dd01(x, y))
+    }
+}
+
+/// `atan2(y, x)` for `y ≥ 0` (double-double), in `[0, π]`.
+fn atan2_dd_upper(y: Dd, x: Dd) -> Dd {
+    if x.hi >= 0.0 {
+        atan2_dd_q1(y, x)
+    } else {
+        let (h, l) = HALF_PI;
+        Dd {
+            hi: 2.0 * h,
+            lo: 2.0 * l,
+        }
+        .sub(atan2_dd_q1(y, x.neg()))
     }
 }
 
@@ -203,6 +268,110 @@ const TERM_TOL: f64 = 1.3877787807814457e-17;
 /// `j_l(z)` for `Re z ≥ 0`, `Im z ≥ 0` by the Debye expansion, or `None` where it is not
 /// accurate to ~1e-16 (turning point `z ≈ ν`, small `ν` with small `|z|`).
 pub(crate) fn jn_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
+    let (m, y) = parts(l, z)?;
+    Some(mul_exp2_c(m, y, 0))
+}
+
+/// The cheap screen at order `l`: `(|p|³/ν, |p|/ν)`; `None` at the turning point itself.
+#[inline]
+fn screen(l: u32, z: Complex64) -> Option<(f64, f64)> {
+    let nu = f64::from(l) + 0.5;
+    let d = Complex64::new((nu - z.re) * (nu + z.re) + z.im * z.im, -2.0 * z.re * z.im);
+    let an = d.norm_sqr().sqrt().sqrt();
+    if an == 0.0 {
+        return None;
+    }
+    let ap = nu / an;
+    let w = ap / nu;
+    Some((ap * ap * w, w))
+}
+
+/// `d Re E/dν = ln|(ν + R)/z|` at order `l` (plain double): the rate at which the solution
+/// that is recessive towards lower orders dies out, per order.
+fn decay_rate(l: u32, z: Complex64) -> f64 {
+    let nu = f64::from(l) + 0.5;
+    let d = Complex64::new((nu - z.re) * (nu + z.re) + z.im * z.im, -2.0 * z.re * z.im);
+    let r = sqrt_lower(d.re, d.im);
+    ((r + nu) / z).norm().ln()
+}
+
+/// Orders beyond `l` that the Miller start may use before giving up.
+const MILLER_MAX_STEPS: u32 = 4000;
+
+/// `j_l(z)` (first quadrant) near the turning point: the Debye expansion at an order `m > l`
+/// where it holds, and the backward recurrence `f_{k−1} = (2k+1)/z f_k − f_{k+1}` from an
+/// order `M > m` down to `l`, normalised by `j_l = j_m f_l/f_m` (Miller's algorithm with an exact
+/// normalisation at `m`). The start ratio `f_{M+1}/f_M = z/(ν+R)` is only approximate; its
+/// error excites the solution that dies out towards lower orders, by `e^{−2(Re E_M − Re E_m)}`
+/// with `Re E_M − Re E_m ≥ 20` (so below 1e-17 at `m`), and the result carries only the
+/// recurrence's own rounding (`√(M−l)·ε`). `1/z` is used as a double-double, so no rounded
+/// `1/z` perturbs the argument.
+pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
+    let ok = |m: u32| match screen(m, z) {
+        Some((x, w)) => x <= X_MAX && w <= W_MAX && decay_rate(m, z) > 0.02,
+        None => false,
+    };
+    // Doubling, then bisection to within 1/8 of the bracket.
+    let mut lo = l;
+    let mut d = 8u32;
+    let mut hi = loop {
+        let m = l.checked_add(d)?;
+        if d > MILLER_MAX_STEPS {
+            return None;
+        }
+        if ok(m) {
+            break m;
+        }
+        lo = m;
+        d *= 2;
+    };
+    while hi - lo > 8 && (hi - lo) * 8 > hi - l {
+        let mid = lo + (hi - lo) / 2;
+        if ok(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let m = hi;
+    let rate = decay_rate(m, z);
+    let top = m.checked_add((20.0 / rate).ceil() as u32 + 2)?;
+    let (jm, y) = parts(m, z)?;
+    // Start ratio j_{M+1}/j_M ≈ z/(ν + R) at ν = M + 1.
+    let nu1 = f64::from(top) + 1.5;
+    let d = Complex64::new(
+        (nu1 - z.re) * (nu1 + z.re) + z.im * z.im,
+        -2.0 * z.re * z.im,
+    );
+    let r = z / (sqrt_lower(d.re, d.im) + nu1);
+    // 1/z as a double-double: w = wh + wl.
+    let wh = Complex64::new(1.0, 0.0) / z;
+    let pr = two_prod(z.re, wh.re).sub(two_prod(z.im, wh.im));
+    let pi = two_prod(z.re, wh.im).add(two_prod(z.im, wh.re));
+    let wl = Complex64::new(Dd::new(1.0).sub(pr).hi, -pi.hi - pi.lo) / z;
+    let thresh = f64::from_bits(((1023 + 500) as u64) << 52);
+    let (mut hi_f, mut cur) = (r, Complex64::new(1.0, 0.0));
+    let mut e: i64 = 0;
+    let mut fm = (cur, 0i64);
+    for k in (l + 1..=top).rev() {
+        if k == m {
+            fm = (cur, e);
+        }
+        let c = 2.0 * f64::from(k) + 1.0;
+        let lo_f = (cur * wh + cur * wl) * c - hi_f;
+        hi_f = cur;
+        cur = lo_f;
+        if cur.re.abs().max(cur.im.abs()) > thresh {
+            cur = Complex64::new(ldexp(cur.re, -500), ldexp(cur.im, -500));
+            hi_f = Complex64::new(ldexp(hi_f.re, -500), ldexp(hi_f.im, -500));
+            e += 500;
+        }
+    }
+    Some(mul_exp2_c(jm * cur / fm.0, y, e - fm.1))
+}
+
+/// The Debye expansion as `(mantissa, y)` with `j_l(z) = mantissa · e^y` (no over/underflow).
+fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let nu = f64::from(l) + 0.5;
     let (x, y) = (z.re, z.im);
     // D = ν² − z² in double-double (ν² is exact for l < 2^26).
@@ -216,7 +385,7 @@ pub(crate) fn jn_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
         return None;
     }
     let p = Complex64::new(nu, 0.0) / r0;
-    let ap = p.norm();
+    let ap = p.norm_sqr().sqrt();
     let w = ap / nu;
     if ap * ap * w > X_MAX || w > W_MAX {
         return None;
@@ -229,14 +398,19 @@ pub(crate) fn jn_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
     let mut pw = Complex64::new(1.0, 0.0);
     let mut prev = f64::INFINITY;
     let mut converged = false;
+    // Powers q^j, so that each P_k(q) is a real dot product (no complex Horner chain).
+    let mut qp = [Complex64::new(0.0, 0.0); K_MAX + 1];
+    qp[0] = Complex64::new(1.0, 0.0);
     for k in 1..=K_MAX {
         pw *= a;
+        qp[k] = qp[k - 1] * q;
         let c = &P[OFF[k]..OFF[k + 1]];
-        let mut h = Complex64::new(c[c.len() - 1], 0.0);
-        for &cj in c[..c.len() - 1].iter().rev() {
-            h = h * q + cj;
+        let (mut hr, mut hi) = (0.0, 0.0);
+        for (cj, qj) in c.iter().zip(&qp[..=k]) {
+            hr += cj * qj.re;
+            hi += cj * qj.im;
         }
-        let t = pw * h;
+        let t = pw * Complex64::new(hr, hi);
         if k % 2 == 0 {
             se += t;
         } else {
@@ -276,9 +450,10 @@ pub(crate) fn jn_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
         hi: 0.5 * lnrho.hi,
         lo: 0.5 * lnrho.lo,
     };
-    let arg_n = atan2_dd_q1(n_im.neg(), n_re).neg();
-    let arg_z = atan2_dd_q1(Dd::new(y), Dd::new(x));
-    let l_im = arg_n.sub(arg_z);
+    // arg q = arg(N z̄) ∈ [−π, 0]: N z̄ = (n_re x + n_im y) + i(n_im x − n_re y).
+    let m_re = n_re.mul_f(x).add(n_im.mul_f(y));
+    let m_im = n_im.mul_f(x).sub(n_re.mul_f(y));
+    let l_im = atan2_dd_upper(m_im.neg(), m_re).neg();
     // E = ν ln q − R.
     let e_re = l_re.mul_f(nu).sub(r_re);
     let e_im = l_im.mul_f(nu).sub(r_im);
@@ -294,5 +469,5 @@ pub(crate) fn jn_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
     }
     let (s1, c1) = (-e_im.hi).sin_cos();
     let ph = Complex64::new(c1, s1) * Complex64::new(1.0 - e_re.lo, -e_im.lo);
-    Some(mul_exp2_c(sum * ph * 0.5, -e_re.hi, 0))
+    Some((sum * ph * 0.5, -e_re.hi))
 }

@@ -48,6 +48,11 @@ pub(crate) fn mul_exp2(m: f64, y: f64, p: i64) -> f64 {
 
 /// `m · e^y · 2^p` computed without spurious overflow or underflow (complex).
 pub(crate) fn mul_exp2_c(m: Complex64, mut y: f64, mut p: i64) -> Complex64 {
+    if p == 0 && y.abs() <= 700.0 {
+        // e^y is a normal number: one rounding, overflow/underflow only where the true value
+        // leaves the range (also covers NaN in m; NaN y fails the test).
+        return m * y.exp();
+    }
     if m.re.is_nan() || m.im.is_nan() || y.is_nan() {
         return Complex64::new(f64::NAN, f64::NAN);
     }
