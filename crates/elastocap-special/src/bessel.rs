@@ -19,6 +19,7 @@
 
 use crate::debye;
 use crate::scale::{exponent, ldexp, mul_exp2, mul_exp2_c};
+use crate::series;
 use num_complex::Complex64;
 
 const EPS: f64 = f64::EPSILON;
@@ -102,7 +103,11 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
     let lf = f64::from(l);
     let r2 = z.norm_sqr();
     if r2 <= lf + 1.5 {
-        return series_c(l, z, false);
+        return if l <= series::L_TAB {
+            series::jn_c(l, z, false)
+        } else {
+            series_c(l, z, false)
+        };
     }
     let (j0s, j1s) = j01_scaled(z);
     let ay = z.im.abs();
@@ -226,6 +231,10 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
     }
     let lf = f64::from(l);
     if x * x <= lf + 1.5 {
+        if l <= series::L_TAB {
+            let (m, e) = series::parts_r(l, x, -1.0);
+            return ldexp(m, e);
+        }
         return series_r(l, x, -1.0);
     }
     let (s, c) = x.sin_cos();
@@ -313,7 +322,11 @@ fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
     let lf = f64::from(l);
     if x * x <= 4.0 * (lf + 1.5) {
         // No cancellation: all terms positive. Fold e^{-x} in at the end.
-        let (m, e) = series_parts_r(l, x, 1.0);
+        let (m, e) = if l <= series::L_TAB && x * x <= lf + 1.5 {
+            series::parts_r(l, x, 1.0)
+        } else {
+            series_parts_r(l, x, 1.0)
+        };
         return (mul_exp2(m, -x, 0), e);
     }
     // e^{-x} sinh x / x

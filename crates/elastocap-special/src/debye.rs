@@ -31,8 +31,8 @@ use num_complex::Complex64;
 /// `x = hi + lo` with `|lo| ≤ ulp(hi)/2` (approximately).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Dd {
-    pub hi: f64,
-    pub lo: f64,
+    pub(crate) hi: f64,
+    pub(crate) lo: f64,
 }
 
 #[inline]
@@ -77,7 +77,7 @@ fn two_prod(a: f64, b: f64) -> Dd {
 
 impl Dd {
     #[inline]
-    fn new(hi: f64) -> Dd {
+    pub(crate) fn new(hi: f64) -> Dd {
         Dd { hi, lo: 0.0 }
     }
     #[inline]
@@ -102,12 +102,12 @@ impl Dd {
         quick_two_sum(p.hi, p.lo + self.hi * o.lo + self.lo * o.hi)
     }
     #[inline]
-    fn mul_f(self, b: f64) -> Dd {
+    pub(crate) fn mul_f(self, b: f64) -> Dd {
         let p = two_prod(self.hi, b);
         quick_two_sum(p.hi, p.lo + self.lo * b)
     }
     #[inline]
-    fn div(self, o: Dd) -> Dd {
+    pub(crate) fn div(self, o: Dd) -> Dd {
         let q1 = self.hi / o.hi;
         let r = self.sub(o.mul_f(q1));
         let q2 = r.hi / o.hi;

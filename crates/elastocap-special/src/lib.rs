@@ -30,6 +30,7 @@ pub mod hyp;
 pub mod quadrature;
 pub mod roots;
 mod scale;
+mod series;
 
 pub use bessel::{
     spherical_in, spherical_in_scaled, spherical_jn, spherical_jn_ratio, spherical_jn_real,
