@@ -30,6 +30,10 @@ const TINY: f64 = 1e-300;
 /// `e^{l²/|z|}` (measured: 2e-16 at l²/|z| = 1, 1.5e-15 at 4, 2e-13 at 9 on z = 100i), so 2
 /// keeps the gain below e² ≈ 7.
 const FORWARD_GAIN: f64 = 2.0;
+/// Forward recurrence is also used in the oscillatory region `l + 1 ≤ FORWARD_OSC·|z|` while
+/// `l²|Im z|/|z|² ≤ FORWARD_GAIN`: there the two Hankel solutions grow at rates differing by
+/// `e^{l²|Im z|/|z|²}`, the error gain of the recurrence.
+const FORWARD_OSC: f64 = 0.5;
 /// Below this `|z|²` the continued fraction (`O(l + |z|)`) is cheaper than a Miller start from
 /// the Debye expansion at a distant order.
 const MILLER_MIN_ABS2: f64 = 400.0;
@@ -109,6 +113,11 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
             series_c(l, z, false)
         };
     }
+    if l >= 2 {
+        if let Some(v) = series::jn_c_long(l, z) {
+            return v;
+        }
+    }
     let (j0s, j1s) = j01_scaled(z);
     let ay = z.im.abs();
     match l {
@@ -117,7 +126,9 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         _ => {}
     }
     let absz = r2.sqrt();
-    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz {
+    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz
+        || (lf + 1.0 <= FORWARD_OSC * absz && lf * lf * ay <= FORWARD_GAIN * r2)
+    {
         let (jl, _) = forward_c(l, z, j0s, j1s);
         return mul_exp2_c(jl, ay, 0);
     }
@@ -371,7 +382,18 @@ fn j01_scaled(z: Complex64) -> (Complex64, Complex64) {
 fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, Complex64) {
     // Dividing by z at every step (rather than multiplying by a once-rounded 1/z) keeps the
     // rounding errors independent; a shared 1/z acts like a perturbed z, amplified ~l times.
+    // The double-double 1/z does the same with two multiplications.
     let (mut a, mut b) = (j0, j1);
+    if (1e-100..=1e100).contains(&big_c(z)) {
+        let (wh, wl) = debye::recip_dd(z);
+        for k in 1..=l {
+            let t = b * odd(k);
+            let nb = (t * wh + t * wl) - a;
+            a = b;
+            b = nb;
+        }
+        return (a, b);
+    }
     for k in 1..=l {
         let nb = cdiv(b * odd(k), z) - a;
         a = b;

@@ -259,6 +259,17 @@ fn sqrt_lower(a: f64, b: f64) -> Complex64 {
     }
 }
 
+/// `1/z = wh + wl` to ~1e-32 relative, for `1e-100 ≤ |z| ≤ 1e100`: multiplying by both
+/// parts acts like an exact division by `z` (a once-rounded `1/z` alone would perturb `z`).
+#[inline]
+pub(crate) fn recip_dd(z: Complex64) -> (Complex64, Complex64) {
+    let wh = Complex64::new(1.0, 0.0) / z;
+    let pr = two_prod(z.re, wh.re).sub(two_prod(z.im, wh.im));
+    let pi = two_prod(z.re, wh.im).add(two_prod(z.im, wh.re));
+    let wl = Complex64::new(Dd::new(1.0).sub(pr).hi, -pi.hi - pi.lo) / z;
+    (wh, wl)
+}
+
 /// Screen limits: `|p|³/ν` and `|p|/ν` (see the module docs).
 const X_MAX: f64 = 0.012;
 const W_MAX: f64 = 0.02;
@@ -344,11 +355,7 @@ pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
         -2.0 * z.re * z.im,
     );
     let r = z / (sqrt_lower(d.re, d.im) + nu1);
-    // 1/z as a double-double: w = wh + wl.
-    let wh = Complex64::new(1.0, 0.0) / z;
-    let pr = two_prod(z.re, wh.re).sub(two_prod(z.im, wh.im));
-    let pi = two_prod(z.re, wh.im).add(two_prod(z.im, wh.re));
-    let wl = Complex64::new(Dd::new(1.0).sub(pr).hi, -pi.hi - pi.lo) / z;
+    let (wh, wl) = recip_dd(z);
     let thresh = f64::from_bits(((1023 + 500) as u64) << 52);
     let (mut hi_f, mut cur) = (r, Complex64::new(1.0, 0.0));
     let mut e: i64 = 0;
