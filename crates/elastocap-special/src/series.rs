@@ -16,8 +16,6 @@ use std::sync::OnceLock;
 
 /// Largest order served by the tables.
 pub(crate) const L_TAB: u32 = 255;
-/// Number of series terms after the constant one (short form).
-const N: usize = 16;
 /// Number of terms after the constant one (long form, `|w|/(l+3/2) ≤ 4`).
 const NL: usize = 32;
 /// The short form is used up to this `u = |w|/(l+3/2)`: the first omitted term is below
