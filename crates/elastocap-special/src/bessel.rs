@@ -34,6 +34,10 @@ const FORWARD_GAIN: f64 = 2.0;
 /// `l²|Im z|/|z|² ≤ FORWARD_GAIN`: there the two Hankel solutions grow at rates differing by
 /// `e^{l²|Im z|/|z|²}`, the error gain of the recurrence.
 const FORWARD_OSC: f64 = 0.5;
+/// Beyond these orders the Debye expansion (one evaluation) is cheaper than the `l`-step
+/// oscillatory-region forward recurrence (measured, complex and real arithmetic).
+const FORWARD_MAX_L: u32 = 64;
+const FORWARD_MAX_L_REAL: u32 = 40;
 /// Below this `|z|²` the continued fraction (`O(l + |z|)`) is cheaper than a Miller start from
 /// the Debye expansion at a distant order.
 const MILLER_MIN_ABS2: f64 = 400.0;
@@ -118,22 +122,26 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
             return v;
         }
     }
-    let (j0s, j1s) = j01_scaled(z);
     let ay = z.im.abs();
+    let absz = r2.sqrt();
+    let forward = (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz
+        || (lf + 1.0 <= FORWARD_OSC * absz
+            && lf * lf * ay <= FORWARD_GAIN * r2
+            && l <= FORWARD_MAX_L);
+    if l >= 2 && !forward {
+        if let Some(v) = debye_any(l, z) {
+            return v;
+        }
+    }
+    let (j0s, j1s) = j01_scaled(z);
     match l {
         0 => return mul_exp2_c(j0s, ay, 0),
         1 => return mul_exp2_c(j1s, ay, 0),
         _ => {}
     }
-    let absz = r2.sqrt();
-    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz
-        || (lf + 1.0 <= FORWARD_OSC * absz && lf * lf * ay <= FORWARD_GAIN * r2)
-    {
+    if forward {
         let (jl, _) = forward_c(l, z, j0s, j1s);
         return mul_exp2_c(jl, ay, 0);
-    }
-    if let Some(v) = debye_any(l, z) {
-        return v;
     }
     let r = ratio_cf_c(l, z);
     let (f0, f1, e) = backward_c(l, z, r);
@@ -259,14 +267,34 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
     // Forward recurrence only deep in the oscillatory region: its error is absolute relative
     // to the envelope, so near zeros of j_l the backward route (error in the overall scale
     // only) is more accurate; measured 2e-12 vs 2e-15 at l = 517, x = 569.6.
-    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x {
+    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x
+        || (lf + 1.0 <= FORWARD_OSC * x && l <= FORWARD_MAX_L_REAL)
+    {
         let (mut a, mut b) = (j0, j1);
-        for k in 1..l {
-            let nb = odd(k) * b / x - a;
-            a = b;
-            b = nb;
+        if x <= 1e100 {
+            let (wh, wl) = debye::recip_dd_r(x);
+            for k in 1..l {
+                let t = odd(k) * b;
+                let nb = (t * wh + t * wl) - a;
+                a = b;
+                b = nb;
+            }
+        } else {
+            for k in 1..l {
+                let nb = odd(k) * b / x - a;
+                a = b;
+                b = nb;
+            }
         }
         return b;
+    }
+    if let Some(v) = debye::jn_real(l, x) {
+        return v;
+    }
+    if x * x >= MILLER_MIN_ABS2 {
+        if let Some(v) = debye::miller_real(l, x) {
+            return v;
+        }
     }
     let r = ratio_cf_r(l, x, -1.0);
     let (f0, f1, e) = backward_r(l, x, r, -1.0);

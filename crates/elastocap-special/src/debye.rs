@@ -75,7 +75,35 @@ fn two_prod(a: f64, b: f64) -> Dd {
     }
 }
 
+/// `a·b = hi + lo` exactly when `b` has at most 26 significant bits (small integers,
+/// half-integers, `j/8`, powers of two): only `a` needs splitting.
+#[inline]
+fn two_prod_short(a: f64, b: f64) -> Dd {
+    let p = a * b;
+    let (ah, al) = split(a);
+    Dd {
+        hi: p,
+        lo: (ah * b - p) + al * b,
+    }
+}
+
+/// `a · 2^k`-type exact scaling of both parts.
+#[inline]
+fn scale2(x: Dd, s: f64) -> Dd {
+    Dd {
+        hi: x.hi * s,
+        lo: x.lo * s,
+    }
+}
+
 impl Dd {
+    /// Product with a `b` of at most 26 significant bits (see [`two_prod_short`]).
+    #[inline]
+    fn mul_short(self, b: f64) -> Dd {
+        let p = two_prod_short(self.hi, b);
+        quick_two_sum(p.hi, p.lo + self.lo * b)
+    }
+
     #[inline]
     pub(crate) fn new(hi: f64) -> Dd {
         Dd { hi, lo: 0.0 }
@@ -179,7 +207,7 @@ fn ln_dd(x: f64) -> Dd {
     }
     .add(Dd::new(2.0 * uh * t));
     let kf = k as f64;
-    let kl = two_prod(kf, LN2.0);
+    let kl = two_prod_short(LN2.0, kf);
     Dd {
         hi: kl.hi,
         lo: kl.lo + kf * LN2.1,
@@ -193,8 +221,8 @@ fn atan_dd01(y: Dd, x: Dd) -> Dd {
     let j = j.min(8);
     let c = j as f64 / 8.0;
     // r = (y − c x)/(x + c y) = tan(θ − atan c), |r| ≤ 1/16.
-    let num = y.sub(x.mul_f(c));
-    let den = x.add(y.mul_f(c));
+    let num = y.sub(x.mul_short(c));
+    let den = x.add(y.mul_short(c));
     let rh = num.hi / den.hi;
     // atan r = r (1 − r²/3 + r⁴/5 − …); 9 terms leave < r^20/21 < 1e-25.
     let t = odd_series(rh * rh, 9, true);
@@ -306,8 +334,10 @@ fn decay_rate(l: u32, z: Complex64) -> f64 {
     ((r + nu) / z).norm().ln()
 }
 
-/// Orders beyond `l` that the Miller start may use before giving up.
+/// Orders beyond `l` that the Miller start may use before giving up, plus
+/// `MILLER_STEPS_PER_CBRT · ν^{1/3}` (the width of the turning-point zone grows like `ν^{1/3}`).
 const MILLER_MAX_STEPS: u32 = 4000;
+const MILLER_STEPS_PER_CBRT: f64 = 50.0;
 
 /// `j_l(z)` (first quadrant) near the turning point: the Debye expansion at an order `m > l`
 /// where it holds, and the backward recurrence `f_{k−1} = (2k+1)/z f_k − f_{k+1}` from an
@@ -323,11 +353,13 @@ pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
         None => false,
     };
     // Doubling, then bisection to within 1/8 of the bracket.
+    let max_steps =
+        f64::from(MILLER_MAX_STEPS) + MILLER_STEPS_PER_CBRT * (f64::from(l) + 0.5).cbrt();
     let mut lo = l;
     let mut d = 8u32;
     let mut hi = loop {
         let m = l.checked_add(d)?;
-        if d > MILLER_MAX_STEPS {
+        if f64::from(d) > max_steps {
             return None;
         }
         if ok(m) {
@@ -381,12 +413,18 @@ pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
 fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let nu = f64::from(l) + 0.5;
     let (x, y) = (z.re, z.im);
-    // D = ν² − z² in double-double (ν² is exact for l < 2^26).
-    let nu2 = two_prod(nu, nu);
+    // D = ν² − z² in double-double.
+    // ν² is exact, and ν has at most 26 significant bits, for l < 2^25.
+    let short = l < (1 << 25);
+    let nu2 = if short {
+        Dd::new(nu * nu)
+    } else {
+        two_prod(nu, nu)
+    };
     let x2 = two_prod(x, x);
     let y2 = two_prod(y, y);
     let dre = nu2.sub(x2).add(y2);
-    let dim = two_prod(x, y).mul_f(-2.0);
+    let dim = scale2(two_prod(x, y), -2.0);
     let r0 = sqrt_lower(dre.hi, dim.hi);
     if r0.re == 0.0 && r0.im == 0.0 {
         return None;
@@ -438,11 +476,8 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     }
     // Newton step for R in double-double: R = R0 + (D − R0²)/(2 R0).
     let rr = two_prod(r0.re, r0.re).sub(two_prod(r0.im, r0.im));
-    let ri = two_prod(r0.re, r0.im).mul_f(2.0);
-    let res = Complex64::new(
-        dre.sub(rr).hi,
-        Dd::new(dim.hi).add(Dd::new(dim.lo)).sub(ri).hi,
-    );
+    let ri = scale2(two_prod(r0.re, r0.im), 2.0);
+    let res = Complex64::new(dre.sub(rr).hi, dim.sub(ri).hi);
     let dl = res / (r0 * 2.0);
     let r_re = two_sum(r0.re, dl.re);
     let r_im = two_sum(r0.im, dl.im);
@@ -462,8 +497,11 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let m_im = n_im.mul_f(x).sub(n_re.mul_f(y));
     let l_im = atan2_dd_upper(m_im.neg(), m_re).neg();
     // E = ν ln q − R.
-    let e_re = l_re.mul_f(nu).sub(r_re);
-    let e_im = l_im.mul_f(nu).sub(r_im);
+    let (e_re, e_im) = if short {
+        (l_re.mul_short(nu).sub(r_re), l_im.mul_short(nu).sub(r_im))
+    } else {
+        (l_re.mul_f(nu).sub(r_re), l_im.mul_f(nu).sub(r_im))
+    };
     let r = Complex64::new(r_re.hi + r_re.lo, r_im.hi + r_im.lo);
     let zr = z * r;
     let mut sum = (se + so) / csqrt(zr);
@@ -477,4 +515,192 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let (s1, c1) = (-e_im.hi).sin_cos();
     let ph = Complex64::new(c1, s1) * Complex64::new(1.0 - e_re.lo, -e_im.lo);
     Some((sum * ph * 0.5, -e_re.hi))
+}
+
+/// The Debye sum for real `q = p²` and real `a`: returns `(Σ_{k even} σ_k a^k P_k(q),
+/// Σ_{k odd} σ_k a^k P_k(q))` with `σ_k = 1` (`rot = false`, `p = aν` real) or
+/// `σ_k = i^k / i^{k mod 2}` (`rot = true`, `p = i aν`: then the sum is `S_e + i S_o`), or
+/// `None` if it does not converge.
+#[inline]
+fn sum_real(a: f64, q: f64, rot: bool) -> Option<(f64, f64)> {
+    let mut se = 1.0;
+    let mut so = 0.0;
+    let mut pw = 1.0;
+    let mut prev = f64::INFINITY;
+    let mut qp = [0.0; K_MAX + 1];
+    qp[0] = 1.0;
+    for k in 1..=K_MAX {
+        pw *= a;
+        qp[k] = qp[k - 1] * q;
+        let c = &P[OFF[k]..OFF[k + 1]];
+        let h: f64 = c.iter().zip(&qp[..=k]).map(|(c, q)| c * q).sum();
+        let t = if rot && k % 4 >= 2 { -pw * h } else { pw * h };
+        if k % 2 == 0 {
+            se += t;
+        } else {
+            so += t;
+        }
+        let mt = t.abs();
+        if mt <= TERM_TOL {
+            return Some((se, so));
+        }
+        if k >= 3 && mt > prev {
+            return None;
+        }
+        prev = mt;
+    }
+    None
+}
+
+/// `√(±(ν² − x²))` as a double-double (`sign = +1` for `x < ν`, `−1` for `x > ν`).
+#[inline]
+fn sqrt_dd_diff(nu: f64, x: f64, sign: f64, short: bool) -> Dd {
+    let nu2 = if short {
+        Dd::new(nu * nu)
+    } else {
+        two_prod(nu, nu)
+    };
+    let d = scale2(nu2.sub(two_prod(x, x)), sign);
+    let r0 = d.hi.sqrt();
+    let res = d.sub(two_prod(r0, r0)).hi;
+    quick_two_sum(r0, res / (2.0 * r0))
+}
+
+/// Real `j_l(x)`, `x > 0`, by the Debye expansion as `(m, y)` with `j_l = m e^y`, or `None`
+/// (see [`parts`]; here every quantity is real: for `x < ν`, `j_l = e^{−E} S/(2√(xR))`,
+/// `R = √(ν² − x²)`; for `x > ν`, `j_l = (S_e cos ψ + S_o sin ψ)/√(xρ)`, `ρ = √(x² − ν²)`,
+/// `ψ = ρ − ν atan(ρ/ν) − π/4`, `S_e ± i S_o` the sum at `p = iν/ρ`).
+fn parts_real(l: u32, x: f64) -> Option<(f64, f64)> {
+    let nu = f64::from(l) + 0.5;
+    let short = l < (1 << 25);
+    let d = (nu - x) * (nu + x);
+    if d == 0.0 {
+        return None;
+    }
+    let ap = nu / d.abs().sqrt();
+    let w = ap / nu;
+    if ap * ap * w > X_MAX || w > W_MAX {
+        return None;
+    }
+    if d > 0.0 {
+        let r = sqrt_dd_diff(nu, x, 1.0, short);
+        let p = nu / r.hi;
+        let (se, so) = sum_real(p / nu, p * p, false)?;
+        // E = ν ln((ν + R)/x) − R.
+        let q = Dd::new(nu).add(r).div(Dd::new(x));
+        let lq = ln_dd(q.hi).add(Dd::new(q.lo / q.hi));
+        let e = if short {
+            lq.mul_short(nu)
+        } else {
+            lq.mul_f(nu)
+        }
+        .sub(r);
+        let m = (se + so) / (2.0 * (x * (r.hi + r.lo)).sqrt()) * (1.0 - e.lo);
+        Some((m, -e.hi))
+    } else {
+        let rho = sqrt_dd_diff(nu, x, -1.0, short);
+        let pi0 = nu / rho.hi;
+        // p = iπ₀: U_k(p)/ν^k = i^k (π₀/ν)^k P_k(−π₀²).
+        let (se, so) = sum_real(pi0 / nu, -pi0 * pi0, true)?;
+        let at = atan2_dd_q1(rho, Dd::new(nu));
+        let at_nu = if short {
+            at.mul_short(nu)
+        } else {
+            at.mul_f(nu)
+        };
+        let (h, lo) = HALF_PI;
+        let psi = rho.sub(at_nu).sub(Dd {
+            hi: 0.5 * h,
+            lo: 0.5 * lo,
+        });
+        let (s, c) = psi.hi.sin_cos();
+        let (cs, sn) = (c - psi.lo * s, s + psi.lo * c);
+        Some(((se * cs + so * sn) / (x * (rho.hi + rho.lo)).sqrt(), 0.0))
+    }
+}
+
+/// Real `j_l(x)`, `x > 0`, by the Debye expansion, or `None` where it does not hold.
+pub(crate) fn jn_real(l: u32, x: f64) -> Option<f64> {
+    let (m, y) = parts_real(l, x)?;
+    Some(crate::scale::mul_exp2(m, y, 0))
+}
+
+/// `1/x = wh + wl` to ~1e-32 relative (`1e-100 ≤ |x| ≤ 1e100`).
+#[inline]
+pub(crate) fn recip_dd_r(x: f64) -> (f64, f64) {
+    let wh = 1.0 / x;
+    let p = two_prod(x, wh);
+    (wh, Dd::new(1.0).sub(p).hi / x)
+}
+
+/// Real version of [`miller_first_quadrant`] for `x > 0`.
+pub(crate) fn miller_real(l: u32, x: f64) -> Option<f64> {
+    let rate = |m: u32| {
+        let nu = f64::from(m) + 0.5;
+        let d = (nu - x) * (nu + x);
+        if d <= 0.0 {
+            0.0
+        } else {
+            ((nu + d.sqrt()) / x).ln()
+        }
+    };
+    let ok = |m: u32| {
+        let nu = f64::from(m) + 0.5;
+        let d = (nu - x) * (nu + x);
+        if d <= 0.0 {
+            return false;
+        }
+        let ap = nu / d.sqrt();
+        let w = ap / nu;
+        ap * ap * w <= X_MAX && w <= W_MAX && rate(m) > 0.02
+    };
+    let max_steps =
+        f64::from(MILLER_MAX_STEPS) + MILLER_STEPS_PER_CBRT * (f64::from(l) + 0.5).cbrt();
+    let mut lo = l;
+    let mut d = 8u32;
+    let mut hi = loop {
+        let m = l.checked_add(d)?;
+        if f64::from(d) > max_steps {
+            return None;
+        }
+        if ok(m) {
+            break m;
+        }
+        lo = m;
+        d *= 2;
+    };
+    while hi - lo > 8 && (hi - lo) * 8 > hi - l {
+        let mid = lo + (hi - lo) / 2;
+        if ok(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let m = hi;
+    let top = m.checked_add((20.0 / rate(m)).ceil() as u32 + 2)?;
+    let (jm, y) = parts_real(m, x)?;
+    let nu1 = f64::from(top) + 1.5;
+    let r = x / (((nu1 - x) * (nu1 + x)).sqrt() + nu1);
+    let (wh, wl) = recip_dd_r(x);
+    let thresh = f64::from_bits(((1023 + 500) as u64) << 52);
+    let (mut hi_f, mut cur) = (r, 1.0);
+    let mut e: i64 = 0;
+    let mut fm = (cur, 0i64);
+    for k in (l + 1..=top).rev() {
+        if k == m {
+            fm = (cur, e);
+        }
+        let c = 2.0 * f64::from(k) + 1.0;
+        let t = cur * c;
+        let lo_f = (t * wh + t * wl) - hi_f;
+        hi_f = cur;
+        cur = lo_f;
+        if cur.abs() > thresh {
+            cur = ldexp(cur, -500);
+            hi_f = ldexp(hi_f, -500);
+            e += 500;
+        }
+    }
+    Some(crate::scale::mul_exp2(jm * cur / fm.0, y, e - fm.1))
 }
