@@ -704,3 +704,108 @@ pub(crate) fn miller_real(l: u32, x: f64) -> Option<f64> {
     }
     Some(crate::scale::mul_exp2(jm * cur / fm.0, y, e - fm.1))
 }
+
+/// Compensated three-term recurrence `f_{k∓1} = (2k+1)/x f_k − f_{k±1}` (real): from
+/// `(f_s, f_{s±1}) = (p0, p1)` over the orders `ks` (each `k` produces `f_{k∓1}`, written to
+/// `out` as `ldexp(·, e)` with the tracked scale). Every step's rounding error is captured
+/// exactly (error-free products and sums) and carried in a second component, so the values
+/// carry the start pair's errors plus ~`n·ε²` instead of `√n·ε` (near zeros of `j_l` the latter
+/// would be amplified by the envelope ratio). The pair is normalised to `~1` first and rescaled
+/// by `2^-400` whenever it exceeds `2^400` (the error-free products need `|f| < 2^996`).
+pub(crate) fn recur_comp_r(
+    ks: impl Iterator<Item = u32>,
+    down: bool,
+    p0: f64,
+    p1: f64,
+    x: f64,
+    out: &mut [f64],
+) {
+    let (wh, wl) = recip_dd_r(x);
+    let mut e = exponent(p0.abs().max(p1.abs()));
+    let (mut ch, mut cl) = (ldexp(p0, -e), 0.0);
+    let (mut hh, mut hl) = (ldexp(p1, -e), 0.0);
+    for k in ks {
+        let c = 2.0 * f64::from(k) + 1.0;
+        let t = two_prod_short(ch, c);
+        let u = two_prod(t.hi, wh);
+        let corr = u.lo + t.lo * wh + t.hi * wl + c * cl * wh;
+        let s = two_sum(u.hi, -hh);
+        let n = quick_two_sum(s.hi, s.lo + corr - hl);
+        hh = ch;
+        hl = cl;
+        ch = n.hi;
+        cl = n.lo;
+        if ch.abs() > 2f64.powi(400) {
+            let f = 2f64.powi(-400);
+            ch *= f;
+            cl *= f;
+            hh *= f;
+            hl *= f;
+            e += 400;
+        }
+        let idx = if down { k - 1 } else { k + 1 } as usize;
+        out[idx] = ldexp(ch, e);
+    }
+}
+
+/// Complex version of [`recur_comp_r`].
+pub(crate) fn recur_comp_c(
+    ks: impl Iterator<Item = u32>,
+    down: bool,
+    p0: Complex64,
+    p1: Complex64,
+    z: Complex64,
+    out: &mut [Complex64],
+) {
+    let (wh, wl) = recip_dd(z);
+    let big = |v: Complex64| v.re.abs().max(v.im.abs());
+    let mut e = exponent(big(p0).max(big(p1)));
+    let sc = |v: Complex64, e: i64| Complex64::new(ldexp(v.re, e), ldexp(v.im, e));
+    let (mut ch, mut cl) = (sc(p0, -e), Complex64::new(0.0, 0.0));
+    let (mut hh, mut hl) = (sc(p1, -e), Complex64::new(0.0, 0.0));
+    for k in ks {
+        let c = 2.0 * f64::from(k) + 1.0;
+        let tr = two_prod_short(ch.re, c);
+        let ti = two_prod_short(ch.im, c);
+        // u = t_hi · wh exactly as sums of error-free products.
+        let a = two_prod(tr.hi, wh.re);
+        let b = two_prod(ti.hi, wh.im);
+        let d = two_prod(tr.hi, wh.im);
+        let g = two_prod(ti.hi, wh.re);
+        let ur = two_sum(a.hi, -b.hi);
+        let ui = two_sum(d.hi, g.hi);
+        let tl = Complex64::new(tr.lo, ti.lo);
+        let th = Complex64::new(tr.hi, ti.hi);
+        let corr = Complex64::new(ur.lo + a.lo - b.lo, ui.lo + d.lo + g.lo)
+            + tl * wh
+            + th * wl
+            + cl * (c * wh);
+        let sr = two_sum(ur.hi, -hh.re);
+        let si = two_sum(ui.hi, -hh.im);
+        let nr = quick_two_sum(sr.hi, sr.lo + corr.re - hl.re);
+        let ni = quick_two_sum(si.hi, si.lo + corr.im - hl.im);
+        hh = ch;
+        hl = cl;
+        ch = Complex64::new(nr.hi, ni.hi);
+        cl = Complex64::new(nr.lo, ni.lo);
+        if big(ch) > 2f64.powi(400) {
+            let f = 2f64.powi(-400);
+            ch *= f;
+            cl *= f;
+            hh *= f;
+            hl *= f;
+            e += 400;
+        }
+        let idx = if down { k - 1 } else { k + 1 } as usize;
+        out[idx] = sc(ch, e);
+    }
+}
+
+/// `Re E` at order `m` in plain double (`E = ν ln((ν+R)/z) − R`; `j_m ~ e^{−E}`), for choosing
+/// where a backward recurrence may start.
+pub(crate) fn re_e(m: u32, z: Complex64) -> f64 {
+    let nu = f64::from(m) + 0.5;
+    let d = Complex64::new((nu - z.re) * (nu + z.re) + z.im * z.im, -2.0 * z.re * z.im);
+    let r = sqrt_lower(d.re, d.im);
+    nu * ((r + nu) / z).norm().ln() - r.re
+}

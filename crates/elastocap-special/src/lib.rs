@@ -3,6 +3,9 @@
 //! * [`spherical_jn`], [`spherical_jn_real`], [`spherical_jn_ratio`]: spherical Bessel functions
 //!   of the first kind for complex argument (Eq. DispersionSphere), and [`spherical_in`],
 //!   [`spherical_in_scaled`] for imaginary frequencies `ω = iσ` (unstable modes).
+//! * [`batch`]: all orders `0..=l` at one argument ([`spherical_jn_orders`],
+//!   [`spherical_jn_real_orders`]) and one order over a slice ([`spherical_jn_slice`],
+//!   [`spherical_jn_real_slice`]).
 //! * [`hyp0f1`]: `₀F₁(; b; x)`, the entire form `j_l(ω) = ω^l/(2l+1)!! ₀F₁(; l+3/2; −ω²/4)`
 //!   used with the trivial `ω → 0` factor of Eq. (DispersionSphere) removed.
 //! * [`asin_sqrt_ratio`], [`atanh_sqrt_ratio`] and their Taylor coefficients: the
@@ -19,6 +22,7 @@
 //! Bessel functions, `O(n²)` for building a Gauss–Legendre rule.
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod bessel;
 mod debye;
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -32,6 +36,10 @@ pub mod roots;
 mod scale;
 mod series;
 
+pub use batch::{
+    MAX_BATCH_ORDER, spherical_jn_orders, spherical_jn_orders_into, spherical_jn_real_orders,
+    spherical_jn_real_orders_into, spherical_jn_real_slice, spherical_jn_slice,
+};
 pub use bessel::{
     spherical_in, spherical_in_scaled, spherical_jn, spherical_jn_ratio, spherical_jn_real,
 };

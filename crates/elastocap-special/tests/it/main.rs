@@ -3,6 +3,7 @@
 //! Reference values: `data/reference.json`, written by the committed script
 //! `data/gen-reference.py` (mpmath, 40 digits, exact binary64 inputs).
 
+mod batch;
 mod bessel;
 mod ellipsoid;
 mod harmonics;
