@@ -278,7 +278,37 @@ fn bench_main(areas: &[String], quick: bool, python: bool, report: &Path) -> any
         eprintln!("bench {name}");
         rows.extend(run(&opts).with_context(|| format!("bench area {name}"))?);
     }
-    bench::report::write(&rows, report, &bench::report::Meta::now(quick))?;
+    let mut meta = bench::report::Meta::now(quick);
+    if !areas.is_empty() {
+        // Re-measuring some areas: keep the other areas' rows (and when they were measured)
+        // from the rows saved beside the report.
+        if let Ok((old_rows, old_meta)) = bench::report::read(report) {
+            let mut kept_areas = old_meta.areas.clone();
+            for r in &old_rows {
+                if !areas.contains(&r.area) {
+                    kept_areas
+                        .entry(r.area.clone())
+                        .or_insert_with(|| old_meta.area(false));
+                }
+            }
+            kept_areas.retain(|a, _| !areas.contains(a));
+            let kept: Vec<_> = old_rows
+                .into_iter()
+                .filter(|r| !areas.contains(&r.area))
+                .collect();
+            let n_kept = kept.len();
+            rows.extend(kept);
+            meta.areas = kept_areas;
+            eprintln!(
+                "kept {n_kept} rows of other areas from {}",
+                report.display()
+            );
+        }
+        for a in areas {
+            meta.areas.insert(a.clone(), meta.area(python));
+        }
+    }
+    bench::report::write(&rows, report, &meta)?;
     println!("wrote {} rows to {}", rows.len(), report.display());
     Ok(())
 }

@@ -429,14 +429,18 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     if r0.re == 0.0 && r0.im == 0.0 {
         return None;
     }
-    let p = Complex64::new(nu, 0.0) / r0;
+    // One division for all the reciprocals below: 1/|R0|² and 1/ν.
+    let inv = 1.0 / (r0.norm_sqr() * nu);
+    let inv_r2 = inv * nu;
+    let inv_nu = inv * r0.norm_sqr();
+    let p = r0.conj() * (nu * inv_r2);
     let ap = p.norm_sqr().sqrt();
-    let w = ap / nu;
+    let w = ap * inv_nu;
     if ap * ap * w > X_MAX || w > W_MAX {
         return None;
     }
     // The series S± = Se ± So (even and odd k).
-    let a = p / nu;
+    let a = p * inv_nu;
     let q = p * p;
     let mut se = Complex64::new(1.0, 0.0);
     let mut so = Complex64::new(0.0, 0.0);
@@ -478,7 +482,7 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let rr = two_prod(r0.re, r0.re).sub(two_prod(r0.im, r0.im));
     let ri = scale2(two_prod(r0.re, r0.im), 2.0);
     let res = Complex64::new(dre.sub(rr).hi, dim.sub(ri).hi);
-    let dl = res / (r0 * 2.0);
+    let dl = res * r0.conj() * (0.5 * inv_r2);
     let r_re = two_sum(r0.re, dl.re);
     let r_im = two_sum(r0.im, dl.im);
     // N = ν + R (Re N > 0, Im N ≤ 0), q = N/z; ln q = ln|N|/|z| + i(arg N − arg z).

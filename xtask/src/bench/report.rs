@@ -17,6 +17,25 @@ pub struct Meta {
     pub quick: bool,
     /// Cores available.
     pub cores: usize,
+    /// Per area, when its rows were measured (`cargo xtask bench <area>` re-measures only
+    /// that area and keeps the others' rows and provenance). Empty: all rows share the fields
+    /// above.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub areas: BTreeMap<String, AreaMeta>,
+}
+
+/// When and where one area's rows were measured.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct AreaMeta {
+    /// Commit the measurement ran at.
+    pub commit: Option<String>,
+    /// Whether the tree had uncommitted changes.
+    pub dirty: Option<bool>,
+    /// `--quick` settings.
+    pub quick: bool,
+    /// `--python` comparisons included.
+    #[serde(default)]
+    pub python: bool,
 }
 
 impl Meta {
@@ -31,6 +50,17 @@ impl Meta {
             dirty,
             quick,
             cores,
+            areas: BTreeMap::new(),
+        }
+    }
+
+    /// This meta as one area's provenance.
+    pub fn area(&self, python: bool) -> AreaMeta {
+        AreaMeta {
+            commit: self.commit.clone(),
+            dirty: self.dirty,
+            quick: self.quick,
+            python,
         }
     }
 }
@@ -59,10 +89,15 @@ pub fn write(rows: &[Row], report: &Path, meta: &Meta) -> anyhow::Result<()> {
     writeln!(md, "# Error against run time\n")?;
     writeln!(
         md,
-        "Measured by `cargo xtask bench{}` at commit {}{} on a machine with {} cores. Seconds \
+        "{} `cargo xtask bench{}` at commit {}{} on a machine with {} cores. Seconds \
          are wall time per call (or per run, where the method is a whole run); errors are measured \
          against the reference named in each row. `cargo xtask bench --replot` redraws this page \
          from `{stem}.json` without measuring.\n",
+        if meta.areas.is_empty() {
+            "Measured by"
+        } else {
+            "Latest measurement by"
+        },
         if meta.quick { " --quick" } else { "" },
         meta.commit.as_deref().unwrap_or("unknown"),
         if meta.dirty == Some(true) {
@@ -72,6 +107,28 @@ pub fn write(rows: &[Row], report: &Path, meta: &Meta) -> anyhow::Result<()> {
         },
         meta.cores,
     )?;
+    if !meta.areas.is_empty() {
+        writeln!(
+            md,
+            "Areas were measured separately (`cargo xtask bench <area>` re-measures one area and \
+             keeps the other areas' rows):\n"
+        )?;
+        for (a, m) in &meta.areas {
+            writeln!(
+                md,
+                "- {a}: `cargo xtask bench{}{}` at commit {}{}",
+                if m.quick { " --quick" } else { "" },
+                if m.python { " --python" } else { "" },
+                m.commit.as_deref().unwrap_or("unknown"),
+                if m.dirty == Some(true) {
+                    " (dirty)"
+                } else {
+                    ""
+                },
+            )?;
+        }
+        writeln!(md)?;
+    }
     let mut by_area: BTreeMap<&str, Vec<&Row>> = BTreeMap::new();
     for r in rows {
         by_area.entry(r.area.as_str()).or_default().push(r);

@@ -11,6 +11,12 @@ use num_complex::Complex64;
 use serde_json::Value;
 use std::process::Command;
 
+/// A reference point of `j_l`: `(l, z, j_l(z), j_{l+1}(z)/j_l(z))`.
+type JnPoint = (u32, Complex64, Complex64, Complex64);
+
+/// The error measure of the `spherical_jn` rows.
+const JN_KIND: &str = "max rel err vs mpmath (away from zeros)";
+
 /// Same "away from zeros" filter as the crate's tests (relative condition number of the point).
 const COND_AWAY_FROM_ZERO: f64 = 2e3;
 
@@ -86,66 +92,25 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         let l = e["l"].as_u64().unwrap_or(0) as u32;
         pts.push((l, Complex64::new(num(&e["re"]), num(&e["im"])), want, ratio));
     }
-    let kind = "max rel err vs mpmath (away from zeros)";
-    for reg in REGIMES {
-        let p: Vec<_> = pts.iter().filter(|p| regime(p.0, p.1) == reg).collect();
-        let (err, t) = sweep(
-            budget,
-            &p,
-            |&&(l, z, w, _)| (sp::spherical_jn(l, z) - w).norm() / w.norm(),
-            |&&(l, z, _, _)| sp::spherical_jn(l, z).re,
-        );
-        rows.push(row(
-            "spherical_jn",
-            "points",
-            p.len() as f64,
-            err,
-            kind,
-            t,
-            reg,
-        ));
-        let (errr, tr) = sweep(
-            budget,
-            &p,
-            |&&(l, z, _, r)| (sp::spherical_jn_ratio(l, z) - r).norm() / r.norm(),
-            |&&(l, z, _, _)| sp::spherical_jn_ratio(l, z).re,
-        );
-        rows.push(row(
-            "spherical_jn_ratio (Lentz)",
-            "points",
-            p.len() as f64,
-            errr,
-            kind,
-            tr,
-            reg,
-        ));
+    // The comparison with complex-bessel and SciPy is repeated in rounds (ours, complex-bessel,
+    // SciPy, ours, …) and each row keeps its fastest round: the machine is shared, and
+    // alternating the three keeps a slow spell from favouring one of them.
+    let rounds = if opts.quick { 1 } else { 3 };
+    let mut best: Vec<Row> = vec![];
+    for round in 0..rounds {
+        let r = jn_rows(opts, budget, &pts);
+        if round == 0 {
+            best = r;
+        } else if r.len() == best.len() {
+            for (b, n) in best.iter_mut().zip(r) {
+                if n.seconds < b.seconds {
+                    b.seconds = n.seconds;
+                }
+            }
+        }
     }
-    // Real fast path vs the complex routine on the real-axis inputs.
-    let real: Vec<_> = pts.iter().filter(|p| p.1.im == 0.0).collect();
-    let (err, t_real) = sweep(
-        budget,
-        &real,
-        |&&(l, z, w, _)| (sp::spherical_jn_real(l, z.re) - w.re).abs() / w.re.abs(),
-        |&&(l, z, _, _)| sp::spherical_jn_real(l, z.re),
-    );
-    let (_, t_cplx) = sweep(
-        budget,
-        &real,
-        |_| 0.0,
-        |&&(l, z, _, _)| sp::spherical_jn(l, z).re,
-    );
-    rows.push(row(
-        "spherical_jn_real (real fast path)",
-        "points",
-        real.len() as f64,
-        err,
-        kind,
-        t_real,
-        &format!(
-            "real axis, all regimes; spherical_jn on the same inputs: {:.0} ns",
-            t_cplx * 1e9
-        ),
-    ));
+    rows.extend(best);
+    rows.extend(batch_rows(budget, &pts));
 
     // --- i_l -----------------------------------------------------------------------------
     let ins: Vec<(u32, f64, f64)> = data["in"]
@@ -386,6 +351,74 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         ));
     }
 
+    Ok(rows)
+}
+
+/// The `spherical_jn` rows by regime (ours, the ratio, the real path), complex-bessel's and
+/// (with `--python`) SciPy's on the same points: one round of the comparison.
+fn jn_rows(opts: &BenchOpts, budget: f64, pts: &[JnPoint]) -> Vec<Row> {
+    let mut rows = vec![];
+    let kind = JN_KIND;
+    for reg in REGIMES {
+        let p: Vec<_> = pts.iter().filter(|p| regime(p.0, p.1) == reg).collect();
+        let (err, t) = sweep(
+            budget,
+            &p,
+            |&&(l, z, w, _)| (sp::spherical_jn(l, z) - w).norm() / w.norm(),
+            |&&(l, z, _, _)| sp::spherical_jn(l, z).re,
+        );
+        rows.push(row(
+            "spherical_jn",
+            "points",
+            p.len() as f64,
+            err,
+            kind,
+            t,
+            reg,
+        ));
+        let (errr, tr) = sweep(
+            budget,
+            &p,
+            |&&(l, z, _, r)| (sp::spherical_jn_ratio(l, z) - r).norm() / r.norm(),
+            |&&(l, z, _, _)| sp::spherical_jn_ratio(l, z).re,
+        );
+        rows.push(row(
+            "spherical_jn_ratio (Lentz)",
+            "points",
+            p.len() as f64,
+            errr,
+            kind,
+            tr,
+            reg,
+        ));
+    }
+    // Real fast path vs the complex routine on the real-axis inputs.
+    let real: Vec<_> = pts.iter().filter(|p| p.1.im == 0.0).collect();
+    let (err, t_real) = sweep(
+        budget,
+        &real,
+        |&&(l, z, w, _)| (sp::spherical_jn_real(l, z.re) - w.re).abs() / w.re.abs(),
+        |&&(l, z, _, _)| sp::spherical_jn_real(l, z.re),
+    );
+    let (_, t_cplx) = sweep(
+        budget,
+        &real,
+        |_| 0.0,
+        |&&(l, z, _, _)| sp::spherical_jn(l, z).re,
+    );
+    rows.push(row(
+        "spherical_jn_real (real fast path)",
+        "points",
+        real.len() as f64,
+        err,
+        kind,
+        t_real,
+        &format!(
+            "real axis, all regimes; spherical_jn on the same inputs: {:.0} ns",
+            t_cplx * 1e9
+        ),
+    ));
+
     // --- complex-bessel (pure-Rust AMOS) on the same inputs -----------------------------
     match amos_rows(opts) {
         Ok(r) => rows.extend(r),
@@ -400,13 +433,61 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
                 "points",
                 0.0,
                 f64::NAN,
-                kind,
+                JN_KIND,
                 f64::NAN,
                 &format!("python comparison failed: {e}"),
             )),
         }
     }
-    Ok(rows)
+    rows
+}
+
+/// The batch API: all orders `0..=l+40` at each reference `z` (the reference order reached by
+/// the recurrence), time per element, against the scalar function per element.
+fn batch_rows(budget: f64, pts: &[JnPoint]) -> Vec<Row> {
+    const EXTRA: u32 = 40;
+    let mut rows = vec![];
+    let sel: Vec<_> = pts.iter().filter(|p| p.1.norm_sqr() > 1e-6).collect();
+    let err = sel
+        .iter()
+        .map(|&&(l, z, w, _)| {
+            let out = sp::spherical_jn_orders(l + EXTRA, z).unwrap_or_default();
+            out.get(l as usize)
+                .map_or(f64::INFINITY, |v| (v - w).norm() / w.norm())
+        })
+        .fold(0.0, f64::max);
+    let elems: usize = sel.iter().map(|p| (p.0 + EXTRA + 1) as usize).sum();
+    let t_batch = time_per_call(budget, || {
+        sel.iter()
+            .map(|&&(l, z, _, _)| {
+                sp::spherical_jn_orders(l + EXTRA, z)
+                    .map(|v| v[0].re)
+                    .unwrap_or(0.0)
+            })
+            .sum::<f64>()
+    }) / elems as f64;
+    let t_scalar = time_per_call(budget, || {
+        sel.iter()
+            .map(|&&(l, z, _, _)| {
+                (0..=l + EXTRA)
+                    .map(|k| sp::spherical_jn(k, z).re)
+                    .sum::<f64>()
+            })
+            .sum::<f64>()
+    }) / elems as f64;
+    rows.push(row(
+        "spherical_jn_orders (all orders 0..=L at one z)",
+        "elements",
+        elems as f64,
+        err,
+        "max rel err vs mpmath at the reference order l, L = l + 40 (away from zeros)",
+        t_batch,
+        &format!(
+            "time per element; spherical_jn per element on the same orders: {:.0} ns",
+            t_scalar * 1e9
+        ),
+    ));
+    rows
 }
 
 /// Runs `cargo run --release -p elastocap-special --example vs_amos` (complex-bessel is a
