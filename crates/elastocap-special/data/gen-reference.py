@@ -96,6 +96,33 @@ def jn_entries():
     return out
 
 
+def jn_large_entries():
+    """Orders 2000..10000 around the turning point z ≈ ν and away from it, |Im z| ≤ 300 (the
+    Debye expansion and its Miller start at a higher order); mpmath needs more terms here."""
+    out = []
+    for l in [2000, 5000, 10000]:
+        nu = l + 0.5
+        for t in [0.5, 0.9, 0.99, 1.0, 1.01, 1.1, 2.0]:
+            for im in [0.0, 30.0, 300.0]:
+                z = complex(float(t * nu), im)
+                zz = mp.mpc(z.real, z.imag)
+                kw = dict(maxterms=10**6, maxprec=200000)
+                v = mp.sqrt(mp.pi / (2 * zz)) * mp.besselj(l + mp.mpf(1) / 2, zz, **kw)
+                v1 = mp.sqrt(mp.pi / (2 * zz)) * mp.besselj(l + mp.mpf(3) / 2, zz, **kw)
+                cond = abs(l - zz * v1 / v) if v != 0 else mp.inf
+                out.append(
+                    {
+                        "l": l,
+                        "re": x_(z.real),
+                        "im": x_(z.imag),
+                        "j_re": s(v.real),
+                        "j_im": s(v.imag),
+                        "cond": float(min(cond, 1e300)),
+                    }
+                )
+    return out
+
+
 def in_entries():
     out = []
     for l in [0, 1, 2, 3, 5, 10, 50, 200, 1000]:
@@ -220,6 +247,7 @@ def main():
     data = {
         "generator": "crates/elastocap-special/data/gen-reference.py (mpmath %s, dps=40)" % mp.__version__,
         "jn": jn_entries(),
+        "jn_large": jn_large_entries(),
         "in": in_entries(),
         "hyp0f1": hyp_entries(),
         "ellipsoid": ellipsoid_entries(),

@@ -24,6 +24,11 @@
 use crate::bessel::{spherical_jn, spherical_jn_real};
 use crate::debye::{re_e, recur_comp_c, recur_comp_r};
 use crate::error::Error;
+use crate::scale::ldexp;
+
+fn scale_c(v: Complex64, e: i64) -> Complex64 {
+    Complex64::new(ldexp(v.re, e), ldexp(v.im, e))
+}
 use num_complex::Complex64;
 
 /// Largest `lmax` accepted by the allocating forms ([`spherical_jn_orders`],
@@ -75,7 +80,7 @@ pub fn spherical_jn_orders_into(z: Complex64, out: &mut [Complex64]) {
             return;
         }
         let (a, b) = (out[1], out[0]);
-        recur_comp_c(1..lmax, false, a, b, z, out);
+        recur_comp_c(1..lmax, false, a, b, z, |k, v, e| out[k] = scale_c(v, e));
         return;
     }
     let top = backward_top(lmax, z);
@@ -117,11 +122,15 @@ pub fn spherical_jn_orders_into(z: Complex64, out: &mut [Complex64]) {
         if t < lmax {
             out[t as usize + 1] = p.1;
         }
-        recur_comp_c((1..=t).rev(), true, p.0, p.1, z, out);
+        recur_comp_c((1..=t).rev(), true, p.0, p.1, z, |k, v, e| {
+            out[k] = scale_c(v, e)
+        });
     } else {
         // Start above lmax: recur into a scratch buffer, keep the orders ≤ lmax.
         let mut buf = vec![Complex64::new(0.0, 0.0); t as usize + 1];
-        recur_comp_c((1..=t).rev(), true, p.0, p.1, z, &mut buf);
+        recur_comp_c((1..=t).rev(), true, p.0, p.1, z, |k, v, e| {
+            buf[k] = scale_c(v, e)
+        });
         out.copy_from_slice(&buf[..n]);
     }
 }
@@ -217,7 +226,7 @@ pub fn spherical_jn_real_orders_into(x: f64, out: &mut [f64]) {
         out[0] = spherical_jn_real(0, x);
         out[1] = spherical_jn_real(1, x);
         let (a, b) = (out[1], out[0]);
-        recur_comp_r(1..lmax, false, a, b, x, out);
+        recur_comp_r(1..lmax, false, a, b, x, |k, v, e| out[k] = ldexp(v, e));
         return;
     }
     let top = backward_top(lmax, Complex64::new(x.abs(), 0.0));
@@ -253,10 +262,14 @@ pub fn spherical_jn_real_orders_into(x: f64, out: &mut [f64]) {
         if t < lmax {
             out[t as usize + 1] = p.1;
         }
-        recur_comp_r((1..=t).rev(), true, p.0, p.1, x, out);
+        recur_comp_r((1..=t).rev(), true, p.0, p.1, x, |k, v, e| {
+            out[k] = ldexp(v, e)
+        });
     } else {
         let mut buf = vec![0.0; t as usize + 1];
-        recur_comp_r((1..=t).rev(), true, p.0, p.1, x, &mut buf);
+        recur_comp_r((1..=t).rev(), true, p.0, p.1, x, |k, v, e| {
+            buf[k] = ldexp(v, e)
+        });
         out.copy_from_slice(&buf[..n]);
     }
 }

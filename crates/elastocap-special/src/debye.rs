@@ -338,6 +338,11 @@ fn decay_rate(l: u32, z: Complex64) -> f64 {
 /// `MILLER_STEPS_PER_CBRT · ν^{1/3}` (the width of the turning-point zone grows like `ν^{1/3}`).
 const MILLER_MAX_STEPS: u32 = 4000;
 const MILLER_STEPS_PER_CBRT: f64 = 50.0;
+/// From this order on, the Miller recurrence is compensated (error-free steps, ~8× the cost):
+/// across the turning point its rounding is amplified ~5×, and over the ~`50 ν^{1/3}` orders
+/// it spans at `l ≳ 2000` plain steps reach 1e-13 (measured at `j_5000(5050.5)`); below, plain
+/// steps stay under 1.2e-14 on the reference points.
+const MILLER_COMPENSATED_L: u32 = 1500;
 
 /// `j_l(z)` (first quadrant) near the turning point: the Debye expansion at an order `m > l`
 /// where it holds, and the backward recurrence `f_{k−1} = (2k+1)/z f_k − f_{k+1}` from an
@@ -387,6 +392,27 @@ pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
         -2.0 * z.re * z.im,
     );
     let r = z / (sqrt_lower(d.re, d.im) + nu1);
+    if l >= MILLER_COMPENSATED_L {
+        // Long recurrences across the turning point: compensated (no rounding accumulation).
+        let mut fm = (Complex64::new(1.0, 0.0), 0i64);
+        let mut fl = fm;
+        recur_comp_c(
+            (l + 1..=top).rev(),
+            true,
+            Complex64::new(1.0, 0.0),
+            r,
+            z,
+            |k, v, e| {
+                if k == m as usize {
+                    fm = (v, e);
+                }
+                if k == l as usize {
+                    fl = (v, e);
+                }
+            },
+        );
+        return Some(mul_exp2_c(jm * fl.0 / fm.0, y, fl.1 - fm.1));
+    }
     let (wh, wl) = recip_dd(z);
     let thresh = f64::from_bits(((1023 + 500) as u64) << 52);
     let (mut hi_f, mut cur) = (r, Complex64::new(1.0, 0.0));
@@ -686,6 +712,19 @@ pub(crate) fn miller_real(l: u32, x: f64) -> Option<f64> {
     let (jm, y) = parts_real(m, x)?;
     let nu1 = f64::from(top) + 1.5;
     let r = x / (((nu1 - x) * (nu1 + x)).sqrt() + nu1);
+    if l >= MILLER_COMPENSATED_L {
+        let mut fm = (1.0, 0i64);
+        let mut fl = fm;
+        recur_comp_r((l + 1..=top).rev(), true, 1.0, r, x, |k, v, e| {
+            if k == m as usize {
+                fm = (v, e);
+            }
+            if k == l as usize {
+                fl = (v, e);
+            }
+        });
+        return Some(crate::scale::mul_exp2(jm * fl.0 / fm.0, y, fl.1 - fm.1));
+    }
     let (wh, wl) = recip_dd_r(x);
     let thresh = f64::from_bits(((1023 + 500) as u64) << 52);
     let (mut hi_f, mut cur) = (r, 1.0);
@@ -722,7 +761,7 @@ pub(crate) fn recur_comp_r(
     p0: f64,
     p1: f64,
     x: f64,
-    out: &mut [f64],
+    mut sink: impl FnMut(usize, f64, i64),
 ) {
     let (wh, wl) = recip_dd_r(x);
     let mut e = exponent(p0.abs().max(p1.abs()));
@@ -748,7 +787,7 @@ pub(crate) fn recur_comp_r(
             e += 400;
         }
         let idx = if down { k - 1 } else { k + 1 } as usize;
-        out[idx] = ldexp(ch, e);
+        sink(idx, ch, e);
     }
 }
 
@@ -759,7 +798,7 @@ pub(crate) fn recur_comp_c(
     p0: Complex64,
     p1: Complex64,
     z: Complex64,
-    out: &mut [Complex64],
+    mut sink: impl FnMut(usize, Complex64, i64),
 ) {
     let (wh, wl) = recip_dd(z);
     let big = |v: Complex64| v.re.abs().max(v.im.abs());
@@ -801,7 +840,7 @@ pub(crate) fn recur_comp_c(
             e += 400;
         }
         let idx = if down { k - 1 } else { k + 1 } as usize;
-        out[idx] = sc(ch, e);
+        sink(idx, ch, e);
     }
 }
 

@@ -14,6 +14,9 @@ const TOL_JN: f64 = 1e-13;
 /// blows up and even an exact algorithm on a rounded input loses relative accuracy, so the
 /// allowance grows in proportion beyond it.
 const COND_AWAY_FROM_ZERO: f64 = 2e3;
+/// Orders 2000–10000 (measured worst 4.3e-15; the Miller start recurs over ~50 ν^{1/3} orders
+/// across the turning point, compensated from l = 1500 on).
+const TOL_LARGE: f64 = 1e-14;
 /// One subnormal ulp, the resolution of results in the gradual-underflow range.
 const SUBNORMAL_ULP: f64 = f64::from_bits(1);
 
@@ -68,6 +71,55 @@ fn spherical_jn_matches_mpmath() {
     }
     assert!(n > 800, "too few well-conditioned points: {n}");
     eprintln!("spherical_jn: worst rel err {worst:e} over {n} points away from zeros");
+    assert!(worst <= WORST_AWAY, "worst {worst:e} > {WORST_AWAY:e}");
+}
+
+/// The accuracy target: worst relative error over the reference points away from
+/// zeros (the bench's error column), in every regime of the bench.
+const WORST_AWAY: f64 = 2e-14;
+
+/// The bench's regimes (xtask/src/bench/special.rs, examples/vs_amos.rs).
+fn regime(l: u32, z: Complex64) -> usize {
+    if z.norm_sqr() <= f64::from(l) + 1.5 {
+        0
+    } else if z.im.abs() > 100.0 {
+        3
+    } else if l >= 100 {
+        2
+    } else {
+        1
+    }
+}
+
+#[test]
+fn spherical_jn_worst_error_per_regime() {
+    let mut worst = [0.0_f64; 4];
+    let mut count = [0usize; 4];
+    let mut worst_real: f64 = 0.0;
+    for e in table("jn") {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let z = Complex64::new(f(&e["re"]), f(&e["im"]));
+        let (re, im) = (num(&e["j_re"]), num(&e["j_im"]));
+        if re.log10.max(im.log10) <= LOG10_MIN_NORMAL || f(&e["cond"]) > COND_AWAY_FROM_ZERO {
+            continue;
+        }
+        let want = Complex64::new(re.value, im.value);
+        let r = regime(l, z);
+        worst[r] = worst[r].max((spherical_jn(l, z) - want).norm() / want.norm());
+        count[r] += 1;
+        if z.im == 0.0 {
+            worst_real =
+                worst_real.max((spherical_jn_real(l, z.re) - re.value).abs() / re.value.abs());
+        }
+    }
+    eprintln!(
+        "worst per regime (series, moderate, large l, large Im): {worst:?} over {count:?}; real path {worst_real:e}"
+    );
+    for (w, c) in worst.iter().zip(count) {
+        assert!(c >= 50, "{count:?}");
+        assert!(*w <= WORST_AWAY, "{worst:?}");
+    }
+    assert!(worst_real <= WORST_AWAY, "{worst_real:e}");
 }
 
 #[test]
@@ -196,4 +248,37 @@ fn nan_in_nan_out_and_special_points() {
     assert!((v - closed).abs() < 1e-13 / x, "{v} {closed}");
     let vc = spherical_jn(3, Complex64::new(x, 0.0));
     assert!((vc.re - v).abs() < 1e-13 / x);
+}
+
+/// Orders 2000–10000 (turning point `z ≈ ν` and away from it, `|Im z| ≤ 300`): the Debye
+/// expansion and its Miller start, against mpmath (table `jn_large`).
+#[test]
+fn spherical_jn_large_orders_match_mpmath() {
+    let mut worst: f64 = 0.0;
+    for e in table("jn_large") {
+        let l = e["l"].as_u64().unwrap() as u32;
+        let z = Complex64::new(f(&e["re"]), f(&e["im"]));
+        let (re, im) = (num(&e["j_re"]), num(&e["j_im"]));
+        let log10 = re.log10.max(im.log10);
+        let cond = f(&e["cond"]);
+        let tol = TOL_LARGE * (cond / COND_AWAY_FROM_ZERO).max(1.0);
+        let got = spherical_jn(l, z);
+        check_complex(got, re.value, im.value, log10, tol, &format!("j_{l}({z})"));
+        if z.im == 0.0 {
+            let r = spherical_jn_real(l, z.re);
+            check_complex(
+                Complex64::new(r, 0.0),
+                re.value,
+                0.0,
+                re.log10,
+                tol,
+                &format!("j_{l}({}) real", z.re),
+            );
+        }
+        if log10 > LOG10_MIN_NORMAL && cond <= COND_AWAY_FROM_ZERO {
+            let want = Complex64::new(re.value, im.value);
+            worst = worst.max((got - want).norm() / want.norm());
+        }
+    }
+    eprintln!("spherical_jn, l = 2000..10000: worst rel err {worst:e}");
 }
