@@ -1,14 +1,34 @@
 //! Spherical Bessel functions of the first kind, `j_l(z)` for complex `z`, and the modified
 //! function `i_l(x)`.
 //!
-//! # Regimes
+//! # Regimes of [`spherical_jn`] (tried in this order; `ν = l + 1/2`)
 //!
-//! | regime | method | why it is stable there |
+//! | regime | method | error bound and why it is stable there |
 //! |---|---|---|
-//! | `|z|² ≤ l + 3/2` | power series `j_l(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)` | terms shrink at once; cancellation costs at most a factor `e^{1/2}` |
+//! | `|z|² ≤ l + 3/2`, `l ≤ 255` | power series `j_l(z) = z^l/(2l+1)!! · Σ_k a_k(l) w^k`, `w = −z²/4`, 17 terms, coefficients `a_k = 1/(k!(l+3/2)_k)` and `1/(2l+1)!!` built once in double-double (crate-private module `series`), Estrin evaluation, `z^l` by four interleaved chains | first omitted term `< 4^{−17}/17! < 2e-25`; cancellation at most `e^{1/2}`; `z^l` carries `√l·ε` (no shared powers); measured ≤ 2.8e-15 |
+//! | same, `l > 255` | the same series with `z^l/(2l+1)!!` accumulated term by term with a separate exponent (huge `l` underflow detected early) | as above |
+//! | `l ≥ 2`, `|w| ≤ 3(l+3/2)` and `Σ|terms| ≤ 8·|Σ terms|` | the series with 33 terms | first omitted term `< 3^{33}/33! < 6e-22` of `Σ|terms|`; cancellation checked at run time (≤ 8) |
 //! | `l ≤ 1` otherwise | closed forms `sin z/z`, `(sin z/z − cos z)/z` | `|z| > 1.2`, so no cancellation beyond a factor ~3 |
-//! | `(l+1)² ≤ 2|z|` | forward recurrence from `j_0`, `j_1` | error gain ≲ `e^{l²/|z|}` ≤ e² (measured) |
-//! | otherwise | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows |
+//! | `(l+1)² ≤ 2|z|`, or `l+1 ≤ |z|/2`, `l ≤ 64` and `l²|Im z| ≤ 2|z|²` | forward recurrence from `j_0`, `j_1`, multiplying by a double-double `1/z` (`1/z = w_h + w_l`, so no rounded `1/z` perturbs `z`) | the two Hankel solutions grow at rates differing by `e^{l²|Im z|/|z|²}` ≤ e² (the error gain); errors are relative to the envelope |
+//! | Debye screen `|p|³/ν ≤ 0.012`, `|p|/ν ≤ 0.02`, `p = ν/√(ν²−z²)` | Debye's expansion (crate-private module `debye`): `j_l = e^{−E}S₊/(2√(zR)) + [Im E > 0] e^{E}S₋/(2√(−zR))`, `E = ν ln((ν+R)/z) − R` in double-double, `S± = Σ (±1)^k U_k(p)/ν^k` summed until a term is `< 2^{-56}` (≤ 24 terms) | truncation: the first neglected term (`< 1.4e-17`); exponent: absolute error ~1e-19·|E| (an ordinary double `E` would cost 1e-13 at `|E| ~ 10³`); the Stokes-switched term is `< 1e-17` where it is switched; measured ≤ 4.3e-15 |
+//! | near the turning point `z ≈ ν`, `|z| ≥ 20` | Miller's algorithm started from the Debye value at the nearest order `m > l` where the screen holds (normalisation exact at `m`), backward recurrence from `M > m` where the start error has died out by `e^{−40}`; compensated (error-free) steps from `l = 1500` | rounding `√(M−l)·ε`, amplified ~5× across the turning point: measured 1.1e-14 at `j_1000(1000)`, ≤ 4e-15 for `l = 2000..10⁴` (compensated) |
+//! | otherwise (`|z| < 20` near the turning point) | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows; `O(l + |z|)` with `|z| < 20` |
+//!
+//! [`spherical_jn_real`] follows the same table in real arithmetic: the real Debye forms are
+//! `j_l = e^{−E}S/(2√(xR))` for `x < ν` and `j_l = (S_e cos ψ + S_o sin ψ)/√(xρ)`,
+//! `ρ = √(x² − ν²)`, `ψ = ρ − ν atan(ρ/ν) − π/4` (double-double) for `x > ν`; the forward
+//! recurrence is used for `l + 1 ≤ x/2` up to `l = 40`.
+//!
+//! Measured worst relative errors against the committed mpmath references (points away from
+//! zeros, relative condition number `|z j_l'/j_l| ≤ 2e3`), asserted by the crate's tests
+//! (`tests/it/bessel.rs`, bound 2e-14): series 2.7e-15, moderate orders 2.5e-15, `l ≥ 100`
+//! 1.1e-14, `|Im z| > 100` 9.6e-16, real path 8.6e-15, `l = 2000..10⁴` 3.8e-15 (bound 1e-14). Near zeros the error is
+//! relative to the local envelope (bounded by the condition number times those figures).
+//!
+//! Cost: `O(1)` (≲ 25 series terms plus a double-double exponent) wherever the Debye screen
+//! holds, `O(l)` with `l ≤ 64` on the forward paths, `O(ν^{1/3})` recurrence steps near the
+//! turning point, `O(l + |z|)` only for `|z| < 20`; no input makes it loop for long (the Miller
+//! search is capped at `4000 + 50 ν^{1/3}` orders, beyond which the continued fraction runs).
 //!
 //! Large `|Im z|`: `|j_l(z)| ~ e^{|Im z|}/(2|z|)`, so `sin z`, `cos z` are evaluated scaled by
 //! `e^{−|Im z|}`, the recurrences carry a separate power-of-two exponent, and the scale is
@@ -76,9 +96,10 @@ fn nan_c() -> Complex64 {
 /// `j_l(z) = √(π/(2z)) J_{l+1/2}(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)`, the radial
 /// function of Eq. (DispersionSphere) of the paper (`j_l(ω̃_R)`, `j_{l+1}(ω̃_R)`).
 ///
-/// Valid for every `l ≥ 0` and every complex `z`; relative error ≤ 1e-13 against 30-digit
-/// references for `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`, `|Im z| ≤ 700` away from zeros (see the
-/// module docs for the regimes). Returns `inf` components only where the true value exceeds
+/// Valid for every `l ≥ 0` and every complex `z`; relative error ≤ 2e-14 against 40-digit
+/// references for `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`, `|Im z| ≤ 700` away from zeros, and for
+/// `l = 2000..10⁴` near and away from the turning point (see the module docs for the regimes
+/// and their bounds). Returns `inf` components only where the true value exceeds
 /// `f64::MAX` and `0` where it underflows. NaN in gives NaN out.
 ///
 /// ```
@@ -225,7 +246,8 @@ pub fn spherical_jn_ratio(l: u32, z: Complex64) -> Complex64 {
 /// Real-argument fast path of [`spherical_jn`]: `j_l(x)` for real `x`.
 ///
 /// Same definition and accuracy as [`spherical_jn`] restricted to the real axis (Eq.
-/// (DispersionSphere) for real frequencies), in real arithmetic (about 3× faster).
+/// (DispersionSphere) for real frequencies), in real arithmetic (several times faster; see
+/// `docs/error-vs-runtime.md`).
 /// `j_l(−x) = (−1)^l j_l(x)`. NaN in gives NaN out; `j_l(±∞) = 0`.
 ///
 /// ```

@@ -92,10 +92,10 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
         let l = e["l"].as_u64().unwrap_or(0) as u32;
         pts.push((l, Complex64::new(num(&e["re"]), num(&e["im"])), want, ratio));
     }
-    // The comparison with complex-bessel and SciPy is repeated in rounds (ours, complex-bessel,
+    // The comparison with complex-bessel and SciPy is repeated in 5 rounds (ours, complex-bessel,
     // SciPy, ours, …) and each row keeps its fastest round: the machine is shared, and
     // alternating the three keeps a slow spell from favouring one of them.
-    let rounds = if opts.quick { 1 } else { 3 };
+    let rounds = if opts.quick { 1 } else { 5 };
     let mut best: Vec<Row> = vec![];
     for round in 0..rounds {
         let r = jn_rows(opts, budget, &pts);
