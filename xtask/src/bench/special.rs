@@ -42,8 +42,30 @@ fn sweep<P>(
     eval: impl Fn(&P) -> f64,
 ) -> (f64, f64) {
     let e = pts.iter().map(&err).fold(0.0, f64::max);
-    let t = time_per_call(budget, || pts.iter().map(&eval).sum::<f64>()) / pts.len().max(1) as f64;
+    let t =
+        time_per_call_min(budget, || pts.iter().map(&eval).sum::<f64>()) / pts.len().max(1) as f64;
     (e, t)
+}
+
+/// Like [`time_per_call`] but the fastest of the 5 samples rather than the median: the same
+/// statistic as the comparisons it is set against (complex-bessel in `vs_amos`: best of 3;
+/// SciPy: `min(timeit.repeat)`), so a busy machine does not penalise one side only.
+fn time_per_call_min<T>(budget: f64, mut f: impl FnMut() -> T) -> f64 {
+    use std::hint::black_box;
+    use std::time::Instant;
+    let t0 = Instant::now();
+    black_box(f());
+    let once = t0.elapsed().as_secs_f64().max(1e-9);
+    let reps = ((budget / 5.0 / once).ceil() as usize).clamp(1, 1_000_000);
+    (0..5)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..reps {
+                black_box(f());
+            }
+            t.elapsed().as_secs_f64() / reps as f64
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn num(v: &Value) -> f64 {
