@@ -57,6 +57,12 @@ const FORWARD_OSC: f64 = 0.5;
 /// Beyond these orders the Debye expansion (one evaluation) is cheaper than the `l`-step
 /// oscillatory-region forward recurrence (measured, complex and real arithmetic).
 const FORWARD_MAX_L: u32 = 64;
+/// Beyond this order the deep-oscillatory forward recurrence (`(l+1)² ≤ 2|z|`, `O(l)`) gives way
+/// to the Debye expansion (`O(1)`), and is only the fallback if the expansion's screen fails.
+const FORWARD_MAX_L_STABLE: u32 = 1000;
+/// `|z| ≥ HANKEL_LEADING·(l+1)²`: the first omitted term of Hankel's expansion,
+/// `l(l+1)/(2|z|)`, is below `5e-18`, so `j_l(z) = sin(z − lπ/2)/z` to rounding.
+const HANKEL_LEADING: f64 = 1e17;
 const FORWARD_MAX_L_REAL: u32 = 40;
 /// Below this `|z|²` the continued fraction (`O(l + |z|)`) is cheaper than a Miller start from
 /// the Debye expansion at a distant order.
@@ -130,6 +136,9 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         };
     }
     let lf = f64::from(l);
+    if let Some(v) = hankel_leading(l, z) {
+        return v;
+    }
     let r2 = z.norm_sqr();
     if r2 <= lf + 1.5 {
         return if l <= series::L_TAB {
@@ -145,7 +154,8 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
     }
     let ay = z.im.abs();
     let absz = r2.sqrt();
-    let forward = (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz
+    let fwd_stable = (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz;
+    let forward = (fwd_stable && l <= FORWARD_MAX_L_STABLE)
         || (lf + 1.0 <= FORWARD_OSC * absz
             && lf * lf * ay <= FORWARD_GAIN * r2
             && l <= FORWARD_MAX_L);
@@ -154,6 +164,7 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
             return v;
         }
     }
+    let forward = forward || fwd_stable;
     let (j0s, j1s) = j01_scaled(z);
     match l {
         0 => return mul_exp2_c(j0s, ay, 0),
@@ -172,6 +183,49 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         cdiv(j1s, f1)
     };
     mul_exp2_c(m, ay, -e)
+}
+
+/// `sin(z − lπ/2)/z` where it is exact to rounding (`|z| ≥ HANKEL_LEADING·(l+1)²`, also
+/// beyond `|z|² > f64::MAX`), with `e^{−|Im z|}` scaling and the phase `lπ/2` applied exactly.
+fn hankel_leading(l: u32, z: Complex64) -> Option<Complex64> {
+    // max(|x|, |y|) ≤ |z|: a sufficient test without a hypot (every |z| > 1e150 passes, as
+    // HANKEL_LEADING·(l+1)² < 2e36 for every u32 order).
+    let big = z.re.abs().max(z.im.abs());
+    let lf = f64::from(l);
+    if !(big >= HANKEL_LEADING * (lf + 1.0) * (lf + 1.0)) {
+        return None;
+    }
+    let ay = z.im.abs();
+    let em = (-2.0 * ay).exp_m1();
+    let c = 1.0 + 0.5 * em;
+    let sh = (-0.5 * em).copysign(z.im);
+    let (sx, cx) = z.re.sin_cos();
+    // sin(x − lπ/2) and cos(x − lπ/2) by l mod 4.
+    let (s1, c1) = match l % 4 {
+        0 => (sx, cx),
+        1 => (-cx, sx),
+        2 => (-sx, -cx),
+        _ => (cx, -sx),
+    };
+    // e^{−|y|} sin(w) for w = x' + iy: sin x' cosh y + i cos x' sinh y.
+    let sin_s = Complex64::new(s1 * c, c1 * sh);
+    Some(mul_exp2_c(cdiv(sin_s, z), ay, 0))
+}
+
+/// Real [`hankel_leading`].
+fn hankel_leading_r(l: u32, x: f64) -> Option<f64> {
+    let lf = f64::from(l);
+    if !(x.abs() >= HANKEL_LEADING * (lf + 1.0) * (lf + 1.0)) {
+        return None;
+    }
+    let (sx, cx) = x.sin_cos();
+    let s1 = match l % 4 {
+        0 => sx,
+        1 => -cx,
+        2 => -sx,
+        _ => cx,
+    };
+    Some(s1 / x)
 }
 
 /// The Debye expansion at any `z`, through `j_l(−z) = (−1)^l j_l(z)` and
@@ -270,6 +324,9 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
         let v = spherical_jn_real(l, -x);
         return if l % 2 == 0 { v } else { -v };
     }
+    if let Some(v) = hankel_leading_r(l, x) {
+        return v;
+    }
     let lf = f64::from(l);
     if x * x <= lf + 1.5 {
         if l <= series::L_TAB {
@@ -289,8 +346,10 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
     // Forward recurrence only deep in the oscillatory region: its error is absolute relative
     // to the envelope, so near zeros of j_l the backward route (error in the overall scale
     // only) is more accurate; measured 2e-12 vs 2e-15 at l = 517, x = 569.6.
-    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x
+    let fwd_stable = (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x;
+    if (fwd_stable && l <= FORWARD_MAX_L_STABLE)
         || (lf + 1.0 <= FORWARD_OSC * x && l <= FORWARD_MAX_L_REAL)
+        || (fwd_stable && debye::jn_real(l, x).is_none())
     {
         let (mut a, mut b) = (j0, j1);
         if x <= 1e100 {

@@ -334,6 +334,14 @@ fn decay_rate(l: u32, z: Complex64) -> f64 {
     ((r + nu) / z).norm().ln()
 }
 
+/// The least decay rate `d Re E/dν` accepted at the Miller start: the monotone side of the
+/// turning point. Where the screen holds, `|1 − (z/ν)²|^{3/2} ≥ 1/(X_MAX ν)`, so the rate there is
+/// at least `~(X_MAX ν)^{−1/3}`; half of that (or 0.02 for small `ν`) keeps the extra orders
+/// `20/rate` below `~10 ν^{1/3}` (a fixed 0.02 would send `ν ~ 1e9` to the `O(l)` fallback).
+fn min_rate(m: u32) -> f64 {
+    (0.5 * (X_MAX * (f64::from(m) + 0.5)).cbrt().recip()).min(0.02)
+}
+
 /// Orders beyond `l` that the Miller start may use before giving up, plus
 /// `MILLER_STEPS_PER_CBRT · ν^{1/3}` (the width of the turning-point zone grows like `ν^{1/3}`).
 const MILLER_MAX_STEPS: u32 = 4000;
@@ -354,7 +362,7 @@ const MILLER_COMPENSATED_L: u32 = 1500;
 /// `1/z` perturbs the argument.
 pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
     let ok = |m: u32| match screen(m, z) {
-        Some((x, w)) => x <= X_MAX && w <= W_MAX && decay_rate(m, z) > 0.02,
+        Some((x, w)) => x <= X_MAX && w <= W_MAX && decay_rate(m, z) > min_rate(m),
         None => false,
     };
     // Doubling, then bisection to within 1/8 of the bracket.
@@ -682,7 +690,7 @@ pub(crate) fn miller_real(l: u32, x: f64) -> Option<f64> {
         }
         let ap = nu / d.sqrt();
         let w = ap / nu;
-        ap * ap * w <= X_MAX && w <= W_MAX && rate(m) > 0.02
+        ap * ap * w <= X_MAX && w <= W_MAX && rate(m) > min_rate(m)
     };
     let max_steps =
         f64::from(MILLER_MAX_STEPS) + MILLER_STEPS_PER_CBRT * (f64::from(l) + 0.5).cbrt();

@@ -282,3 +282,33 @@ fn spherical_jn_large_orders_match_mpmath() {
     }
     eprintln!("spherical_jn, l = 2000..10000: worst rel err {worst:e}");
 }
+
+/// Extreme orders and arguments: finite (or the exact under/overflow) and quick — the regimes
+/// that used to fall back to `O(l)` or `O(|z|)` loops (turning point at `l = 10⁹`, `|z| = 1e200`).
+#[test]
+fn extreme_orders_and_arguments_are_finite_and_fast() {
+    let t0 = std::time::Instant::now();
+    for &l in &[0u32, 2, 1000, 1_000_000, 1_000_000_000, u32::MAX] {
+        for &r in &[1e-300, 0.5, 30.0, 1e6, 1e9, 1e15, 1e200] {
+            for &a in &[0.0, 0.3, 1.5707963267948966, 2.5] {
+                let z = Complex64::from_polar(r, a);
+                let z = Complex64::new(z.re, z.im.clamp(-700.0, 700.0));
+                let v = spherical_jn(l, z);
+                assert!(v.re.is_finite() && v.im.is_finite(), "j_{l}({z}) = {v}");
+                let w = spherical_jn_real(l, z.re);
+                assert!(w.is_finite(), "j_{l}({}) = {w}", z.re);
+            }
+        }
+    }
+    // The Hankel leading term where it is exact: j_3(1e200) = sin(1e200 − 3π/2)/1e200.
+    let x = 1e200_f64;
+    let want = x.cos() / x;
+    assert!((spherical_jn_real(3, x) - want).abs() <= 1e-16 * want.abs());
+    assert!((spherical_jn(3, Complex64::new(x, 0.0)).re - want).abs() <= 1e-16 * want.abs());
+    // j_l at the turning point of l = 10⁹: J_ν(ν) ≈ 0.4473 ν^{−1/3} (leading Airy term),
+    // j = √(π/2z) J: 1.77e-8 within the O(ν^{−2/3}) correction.
+    let v = spherical_jn_real(1_000_000_000, 1e9 + 0.5);
+    let lead = (std::f64::consts::PI / 2e9).sqrt() * 0.447307 * 1e-3;
+    assert!((v - lead).abs() <= 1e-4 * lead, "{v} vs {lead}");
+    assert!(t0.elapsed().as_secs_f64() < 20.0, "took {:?}", t0.elapsed());
+}
