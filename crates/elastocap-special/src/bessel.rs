@@ -192,7 +192,7 @@ fn hankel_leading(l: u32, z: Complex64) -> Option<Complex64> {
     // HANKEL_LEADING·(l+1)² < 2e36 for every u32 order).
     let big = z.re.abs().max(z.im.abs());
     let lf = f64::from(l);
-    if !(big >= HANKEL_LEADING * (lf + 1.0) * (lf + 1.0)) {
+    if big.is_nan() || big < HANKEL_LEADING * (lf + 1.0) * (lf + 1.0) {
         return None;
     }
     let ay = z.im.abs();
@@ -215,7 +215,7 @@ fn hankel_leading(l: u32, z: Complex64) -> Option<Complex64> {
 /// Real [`hankel_leading`].
 fn hankel_leading_r(l: u32, x: f64) -> Option<f64> {
     let lf = f64::from(l);
-    if !(x.abs() >= HANKEL_LEADING * (lf + 1.0) * (lf + 1.0)) {
+    if x.is_nan() || x.abs() < HANKEL_LEADING * (lf + 1.0) * (lf + 1.0) {
         return None;
     }
     let (sx, cx) = x.sin_cos();

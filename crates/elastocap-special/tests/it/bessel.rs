@@ -290,7 +290,7 @@ fn extreme_orders_and_arguments_are_finite_and_fast() {
     let t0 = std::time::Instant::now();
     for &l in &[0u32, 2, 1000, 1_000_000, 1_000_000_000, u32::MAX] {
         for &r in &[1e-300, 0.5, 30.0, 1e6, 1e9, 1e15, 1e200] {
-            for &a in &[0.0, 0.3, 1.5707963267948966, 2.5] {
+            for &a in &[0.0, 0.3, std::f64::consts::FRAC_PI_2, 2.5] {
                 let z = Complex64::from_polar(r, a);
                 let z = Complex64::new(z.re, z.im.clamp(-700.0, 700.0));
                 let v = spherical_jn(l, z);
