@@ -1,14 +1,37 @@
 //! Spherical Bessel functions of the first kind, `j_l(z)` for complex `z`, and the modified
 //! function `i_l(x)`.
 //!
-//! # Regimes
+//! Size: the regime dispatch of every public function with its documented error bounds;
+//! the regimes' kernels live in `debye.rs`, `batch.rs` and the series tables.
 //!
-//! | regime | method | why it is stable there |
+//! # Regimes of [`spherical_jn`] (tried in this order; `ν = l + 1/2`)
+//!
+//! | regime | method | error bound and why it is stable there |
 //! |---|---|---|
-//! | `|z|² ≤ l + 3/2` | power series `j_l(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)` | terms shrink at once; cancellation costs at most a factor `e^{1/2}` |
+//! | `|z|² ≤ l + 3/2`, `l ≤ 255` | power series `j_l(z) = z^l/(2l+1)!! · Σ_k a_k(l) w^k`, `w = −z²/4`, 17 terms, coefficients `a_k = 1/(k!(l+3/2)_k)` and `1/(2l+1)!!` built once in double-double (crate-private module `series`), Estrin evaluation, `z^l` by four interleaved chains | first omitted term `< 4^{−17}/17! < 2e-25`; cancellation at most `e^{1/2}`; `z^l` carries `√l·ε` (no shared powers); measured ≤ 2.8e-15 |
+//! | same, `l > 255` | the same series with `z^l/(2l+1)!!` accumulated term by term with a separate exponent (huge `l` underflow detected early) | as above |
+//! | `l ≥ 2`, `|w| ≤ 3(l+3/2)` and `Σ|terms| ≤ 8·|Σ terms|` | the series with 33 terms | first omitted term `< 3^{33}/33! < 6e-22` of `Σ|terms|`; cancellation checked at run time (≤ 8) |
 //! | `l ≤ 1` otherwise | closed forms `sin z/z`, `(sin z/z − cos z)/z` | `|z| > 1.2`, so no cancellation beyond a factor ~3 |
-//! | `(l+1)² ≤ 2|z|` | forward recurrence from `j_0`, `j_1` | error gain ≲ `e^{l²/|z|}` ≤ e² (measured) |
-//! | otherwise | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows |
+//! | `(l+1)² ≤ 2|z|`, or `l+1 ≤ |z|/2`, `l ≤ 64` and `l²|Im z| ≤ 2|z|²` | forward recurrence from `j_0`, `j_1`, multiplying by a double-double `1/z` (`1/z = w_h + w_l`, so no rounded `1/z` perturbs `z`) | the two Hankel solutions grow at rates differing by `e^{l²|Im z|/|z|²}` ≤ e² (the error gain); errors are relative to the envelope |
+//! | Debye screen `|p|³/ν ≤ 0.012`, `|p|/ν ≤ 0.02`, `p = ν/√(ν²−z²)` | Debye's expansion (crate-private module `debye`): `j_l = e^{−E}S₊/(2√(zR)) + [Im E > 0] e^{E}S₋/(2√(−zR))`, `E = ν ln((ν+R)/z) − R` in double-double, `S± = Σ (±1)^k U_k(p)/ν^k` summed until a term is `< 2^{-56}` (≤ 24 terms) | truncation: the first neglected term (`< 1.4e-17`); exponent: absolute error ~1e-19·|E| (an ordinary double `E` would cost 1e-13 at `|E| ~ 10³`); the Stokes-switched term is `< 1e-17` where it is switched; measured ≤ 4.3e-15 |
+//! | near the turning point `z ≈ ν`, `|z| ≥ 20` | Miller's algorithm started from the Debye value at the nearest order `m > l` where the screen holds (normalisation exact at `m`), backward recurrence from `M > m` where the start error has died out by `e^{−40}`; compensated (error-free) steps from `l = 1500` | rounding `√(M−l)·ε`, amplified ~5× across the turning point: measured 1.1e-14 at `j_1000(1000)`, ≤ 4e-15 for `l = 2000..10⁴` (compensated) |
+//! | otherwise (`|z| < 20` near the turning point) | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows; `O(l + |z|)` with `|z| < 20` |
+//!
+//! [`spherical_jn_real`] follows the same table in real arithmetic: the real Debye forms are
+//! `j_l = e^{−E}S/(2√(xR))` for `x < ν` and `j_l = (S_e cos ψ + S_o sin ψ)/√(xρ)`,
+//! `ρ = √(x² − ν²)`, `ψ = ρ − ν atan(ρ/ν) − π/4` (double-double) for `x > ν`; the forward
+//! recurrence is used for `l + 1 ≤ x/2` up to `l = 40`.
+//!
+//! Measured worst relative errors against the committed mpmath references (points away from
+//! zeros, relative condition number `|z j_l'/j_l| ≤ 2e3`), asserted by the crate's tests
+//! (`tests/it/bessel.rs`, bound 2e-14): series 2.7e-15, moderate orders 2.5e-15, `l ≥ 100`
+//! 1.1e-14, `|Im z| > 100` 9.6e-16, real path 8.6e-15, `l = 2000..10⁴` 3.8e-15 (bound 1e-14). Near zeros the error is
+//! relative to the local envelope (bounded by the condition number times those figures).
+//!
+//! Cost: `O(1)` (≲ 25 series terms plus a double-double exponent) wherever the Debye screen
+//! holds, `O(l)` with `l ≤ 64` on the forward paths, `O(ν^{1/3})` recurrence steps near the
+//! turning point, `O(l + |z|)` only for `|z| < 20`; no input makes it loop for long (the Miller
+//! search is capped at `4000 + 50 ν^{1/3}` orders, beyond which the continued fraction runs).
 //!
 //! Large `|Im z|`: `|j_l(z)| ~ e^{|Im z|}/(2|z|)`, so `sin z`, `cos z` are evaluated scaled by
 //! `e^{−|Im z|}`, the recurrences carry a separate power-of-two exponent, and the scale is
@@ -17,7 +40,9 @@
 //!
 //! NaN in any argument gives NaN out; nothing here panics.
 
+use crate::debye;
 use crate::scale::{exponent, ldexp, mul_exp2, mul_exp2_c};
+use crate::series;
 use num_complex::Complex64;
 
 const EPS: f64 = f64::EPSILON;
@@ -28,6 +53,23 @@ const TINY: f64 = 1e-300;
 /// `e^{l²/|z|}` (measured: 2e-16 at l²/|z| = 1, 1.5e-15 at 4, 2e-13 at 9 on z = 100i), so 2
 /// keeps the gain below e² ≈ 7.
 const FORWARD_GAIN: f64 = 2.0;
+/// Forward recurrence is also used in the oscillatory region `l + 1 ≤ FORWARD_OSC·|z|` while
+/// `l²|Im z|/|z|² ≤ FORWARD_GAIN`: there the two Hankel solutions grow at rates differing by
+/// `e^{l²|Im z|/|z|²}`, the error gain of the recurrence.
+const FORWARD_OSC: f64 = 0.5;
+/// Beyond these orders the Debye expansion (one evaluation) is cheaper than the `l`-step
+/// oscillatory-region forward recurrence (measured, complex and real arithmetic).
+const FORWARD_MAX_L: u32 = 64;
+/// Beyond this order the deep-oscillatory forward recurrence (`(l+1)² ≤ 2|z|`, `O(l)`) gives way
+/// to the Debye expansion (`O(1)`), and is only the fallback if the expansion's screen fails.
+const FORWARD_MAX_L_STABLE: u32 = 1000;
+/// `|z| ≥ HANKEL_LEADING·(l+1)²`: the first omitted term of Hankel's expansion,
+/// `l(l+1)/(2|z|)`, is below `5e-18`, so `j_l(z) = sin(z − lπ/2)/z` to rounding.
+const HANKEL_LEADING: f64 = 1e17;
+const FORWARD_MAX_L_REAL: u32 = 40;
+/// Below this `|z|²` the continued fraction (`O(l + |z|)`) is cheaper than a Miller start from
+/// the Debye expansion at a distant order.
+const MILLER_MIN_ABS2: f64 = 400.0;
 
 /// `2k + 1` in floating point (no u32 overflow for huge `l`).
 #[inline]
@@ -63,9 +105,10 @@ fn nan_c() -> Complex64 {
 /// `j_l(z) = √(π/(2z)) J_{l+1/2}(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)`, the radial
 /// function of Eq. (DispersionSphere) of the paper (`j_l(ω̃_R)`, `j_{l+1}(ω̃_R)`).
 ///
-/// Valid for every `l ≥ 0` and every complex `z`; relative error ≤ 1e-13 against 30-digit
-/// references for `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`, `|Im z| ≤ 700` away from zeros (see the
-/// module docs for the regimes). Returns `inf` components only where the true value exceeds
+/// Valid for every `l ≥ 0` and every complex `z`; relative error ≤ 2e-14 against 40-digit
+/// references for `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`, `|Im z| ≤ 700` away from zeros, and for
+/// `l = 2000..10⁴` near and away from the turning point (see the module docs for the regimes
+/// and their bounds). Returns `inf` components only where the true value exceeds
 /// `f64::MAX` and `0` where it underflows. NaN in gives NaN out.
 ///
 /// ```
@@ -96,19 +139,42 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         };
     }
     let lf = f64::from(l);
+    if let Some(v) = hankel_leading(l, z) {
+        return v;
+    }
     let r2 = z.norm_sqr();
     if r2 <= lf + 1.5 {
-        return series_c(l, z, false);
+        return if l <= series::L_TAB {
+            series::jn_c(l, z, false)
+        } else {
+            series_c(l, z, false)
+        };
     }
-    let (j0s, j1s) = j01_scaled(z);
+    if l >= 2 {
+        if let Some(v) = series::jn_c_long(l, z) {
+            return v;
+        }
+    }
     let ay = z.im.abs();
+    let absz = r2.sqrt();
+    let fwd_stable = (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz;
+    let forward = (fwd_stable && l <= FORWARD_MAX_L_STABLE)
+        || (lf + 1.0 <= FORWARD_OSC * absz
+            && lf * lf * ay <= FORWARD_GAIN * r2
+            && l <= FORWARD_MAX_L);
+    if l >= 2 && !forward {
+        if let Some(v) = debye_any(l, z) {
+            return v;
+        }
+    }
+    let forward = forward || fwd_stable;
+    let (j0s, j1s) = j01_scaled(z);
     match l {
         0 => return mul_exp2_c(j0s, ay, 0),
         1 => return mul_exp2_c(j1s, ay, 0),
         _ => {}
     }
-    let absz = r2.sqrt();
-    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * absz {
+    if forward {
         let (jl, _) = forward_c(l, z, j0s, j1s);
         return mul_exp2_c(jl, ay, 0);
     }
@@ -120,6 +186,80 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
         cdiv(j1s, f1)
     };
     mul_exp2_c(m, ay, -e)
+}
+
+/// `sin(z − lπ/2)/z` where it is exact to rounding (`|z| ≥ HANKEL_LEADING·(l+1)²`, also
+/// beyond `|z|² > f64::MAX`), with `e^{−|Im z|}` scaling and the phase `lπ/2` applied exactly.
+fn hankel_leading(l: u32, z: Complex64) -> Option<Complex64> {
+    // max(|x|, |y|) ≤ |z|: a sufficient test without a hypot (every |z| > 1e150 passes, as
+    // HANKEL_LEADING·(l+1)² < 2e36 for every u32 order).
+    let big = z.re.abs().max(z.im.abs());
+    let lf = f64::from(l);
+    if big.is_nan() || big < HANKEL_LEADING * (lf + 1.0) * (lf + 1.0) {
+        return None;
+    }
+    let ay = z.im.abs();
+    let em = (-2.0 * ay).exp_m1();
+    let c = 1.0 + 0.5 * em;
+    let sh = (-0.5 * em).copysign(z.im);
+    let (sx, cx) = z.re.sin_cos();
+    // sin(x − lπ/2) and cos(x − lπ/2) by l mod 4.
+    let (s1, c1) = match l % 4 {
+        0 => (sx, cx),
+        1 => (-cx, sx),
+        2 => (-sx, -cx),
+        _ => (cx, -sx),
+    };
+    // e^{−|y|} sin(w) for w = x' + iy: sin x' cosh y + i cos x' sinh y.
+    let sin_s = Complex64::new(s1 * c, c1 * sh);
+    Some(mul_exp2_c(cdiv(sin_s, z), ay, 0))
+}
+
+/// Real [`hankel_leading`].
+fn hankel_leading_r(l: u32, x: f64) -> Option<f64> {
+    let lf = f64::from(l);
+    if x.is_nan() || x.abs() < HANKEL_LEADING * (lf + 1.0) * (lf + 1.0) {
+        return None;
+    }
+    let (sx, cx) = x.sin_cos();
+    let s1 = match l % 4 {
+        0 => sx,
+        1 => -cx,
+        2 => -sx,
+        _ => cx,
+    };
+    Some(s1 / x)
+}
+
+/// The Debye expansion at any `z`, through `j_l(−z) = (−1)^l j_l(z)` and
+/// `j_l(z̄) = conj j_l(z)` (exact in floating point).
+fn debye_any(l: u32, z: Complex64) -> Option<Complex64> {
+    let flip = z.re < 0.0;
+    let zq0 = if flip { -z } else { z };
+    let conj = zq0.im < 0.0;
+    let zq = if conj { zq0.conj() } else { zq0 };
+    let v = debye::jn_first_quadrant(l, zq).or_else(|| {
+        if zq.norm_sqr() >= MILLER_MIN_ABS2 {
+            debye::miller_first_quadrant(l, zq)
+        } else {
+            None
+        }
+    })?;
+    // Exact symmetries on the axes: j_l is real on the real axis and i^l·real on the imaginary
+    // axis (the expansion leaves a rounding-level residue in the other component).
+    let v = if zq.im == 0.0 {
+        Complex64::new(v.re, 0.0)
+    } else if zq.re == 0.0 {
+        if l % 2 == 0 {
+            Complex64::new(v.re, 0.0)
+        } else {
+            Complex64::new(0.0, v.im)
+        }
+    } else {
+        v
+    };
+    let v = if conj { v.conj() } else { v };
+    Some(if flip && l % 2 == 1 { -v } else { v })
 }
 
 /// Ratio `j_{l+1}(z)/j_l(z)` of consecutive spherical Bessel functions.
@@ -163,7 +303,8 @@ pub fn spherical_jn_ratio(l: u32, z: Complex64) -> Complex64 {
 /// Real-argument fast path of [`spherical_jn`]: `j_l(x)` for real `x`.
 ///
 /// Same definition and accuracy as [`spherical_jn`] restricted to the real axis (Eq.
-/// (DispersionSphere) for real frequencies), in real arithmetic (about 3× faster).
+/// (DispersionSphere) for real frequencies), in real arithmetic (several times faster; see
+/// `docs/error-vs-runtime.md`).
 /// `j_l(−x) = (−1)^l j_l(x)`. NaN in gives NaN out; `j_l(±∞) = 0`.
 ///
 /// ```
@@ -186,8 +327,15 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
         let v = spherical_jn_real(l, -x);
         return if l % 2 == 0 { v } else { -v };
     }
+    if let Some(v) = hankel_leading_r(l, x) {
+        return v;
+    }
     let lf = f64::from(l);
     if x * x <= lf + 1.5 {
+        if l <= series::L_TAB {
+            let (m, e) = series::parts_r(l, x, -1.0);
+            return ldexp(m, e);
+        }
         return series_r(l, x, -1.0);
     }
     let (s, c) = x.sin_cos();
@@ -201,14 +349,36 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
     // Forward recurrence only deep in the oscillatory region: its error is absolute relative
     // to the envelope, so near zeros of j_l the backward route (error in the overall scale
     // only) is more accurate; measured 2e-12 vs 2e-15 at l = 517, x = 569.6.
-    if (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x {
+    let fwd_stable = (lf + 1.0) * (lf + 1.0) <= FORWARD_GAIN * x;
+    if (fwd_stable && l <= FORWARD_MAX_L_STABLE)
+        || (lf + 1.0 <= FORWARD_OSC * x && l <= FORWARD_MAX_L_REAL)
+        || (fwd_stable && debye::jn_real(l, x).is_none())
+    {
         let (mut a, mut b) = (j0, j1);
-        for k in 1..l {
-            let nb = odd(k) * b / x - a;
-            a = b;
-            b = nb;
+        if x <= 1e100 {
+            let (wh, wl) = debye::recip_dd_r(x);
+            for k in 1..l {
+                let t = odd(k) * b;
+                let nb = (t * wh + t * wl) - a;
+                a = b;
+                b = nb;
+            }
+        } else {
+            for k in 1..l {
+                let nb = odd(k) * b / x - a;
+                a = b;
+                b = nb;
+            }
         }
         return b;
+    }
+    if let Some(v) = debye::jn_real(l, x) {
+        return v;
+    }
+    if x * x >= MILLER_MIN_ABS2 {
+        if let Some(v) = debye::miller_real(l, x) {
+            return v;
+        }
     }
     let r = ratio_cf_r(l, x, -1.0);
     let (f0, f1, e) = backward_r(l, x, r, -1.0);
@@ -275,7 +445,11 @@ fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
     let lf = f64::from(l);
     if x * x <= 4.0 * (lf + 1.5) {
         // No cancellation: all terms positive. Fold e^{-x} in at the end.
-        let (m, e) = series_parts_r(l, x, 1.0);
+        let (m, e) = if l <= series::L_TAB && x * x <= lf + 1.5 {
+            series::parts_r(l, x, 1.0)
+        } else {
+            series_parts_r(l, x, 1.0)
+        };
         return (mul_exp2(m, -x, 0), e);
     }
     // e^{-x} sinh x / x
@@ -320,7 +494,18 @@ fn j01_scaled(z: Complex64) -> (Complex64, Complex64) {
 fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, Complex64) {
     // Dividing by z at every step (rather than multiplying by a once-rounded 1/z) keeps the
     // rounding errors independent; a shared 1/z acts like a perturbed z, amplified ~l times.
+    // The double-double 1/z does the same with two multiplications.
     let (mut a, mut b) = (j0, j1);
+    if (1e-100..=1e100).contains(&big_c(z)) {
+        let (wh, wl) = debye::recip_dd(z);
+        for k in 1..=l {
+            let t = b * odd(k);
+            let nb = (t * wh + t * wl) - a;
+            a = b;
+            b = nb;
+        }
+        return (a, b);
+    }
     for k in 1..=l {
         let nb = cdiv(b * odd(k), z) - a;
         a = b;
