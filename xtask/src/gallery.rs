@@ -347,6 +347,7 @@ pub fn write(out: &Path, root: &Path, runs: &[SceneRun], quick: bool) -> anyhow:
     Ok(path)
 }
 
-fn short(c: Option<&str>) -> &str {
+/// A commit's first ten hex digits ("unknown" without one).
+pub(crate) fn short(c: Option<&str>) -> &str {
     c.map_or("unknown", |c| &c[..c.len().min(10)])
 }

@@ -148,9 +148,7 @@ fn run_one(s: &scenes::Scene, opts: &Opts, root: &Path, progress: bool) -> Scene
                 "scene {} ({}){tag}: reused (inputs unchanged since commit {})",
                 s.name,
                 s.figure,
-                c.commit
-                    .as_deref()
-                    .map_or("unknown", |c| &c[..c.len().min(10)])
+                gallery::short(c.commit.as_deref())
             );
             return done(
                 Outcome::Reused {
