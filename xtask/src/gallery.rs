@@ -84,6 +84,16 @@ pub fn caption(scene: &str) -> &'static str {
              stiffness, surface model, bending reference): onset, fold, final shape and mesh \
              health of the α_m = 0 and 0.4 sweeps under each."
         }
+        "universality" => {
+            "Universality, simulated: a cube of the ball's volume against the ball, both meshed \
+             at the paper's edge, swept in λ_m at several α_m to their first snap-through: where \
+             each snaps, how far, and into which shape (rest-angle bending reference)."
+        }
+        "cone-sharpening" => {
+            "Feature sharpening, simulated: the authors' pinned truncated cone under increasing \
+             activity, its profile against the slice-by-slice cylinder model with the network's \
+             own μ and surface stress, and the local exponent against the 1/4 of Eq. cusp."
+        }
         "figS-mesh" => {
             "Cut-through of the meshed ball used in the simulations (R = 1, a = 0.2): \
              pre-stressed surface springs blue, bulk springs orange; dihedral-angle and \

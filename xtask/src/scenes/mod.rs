@@ -9,6 +9,7 @@ mod mesh;
 mod shape;
 mod special;
 mod springs;
+mod springs_bodies;
 
 /// One reproducible figure.
 pub struct Scene {
@@ -42,7 +43,7 @@ struct Area {
 
 const SPECIAL: &str = "crates/elastocap-special";
 
-fn areas() -> [Area; 5] {
+fn areas() -> [Area; 6] {
     [
         Area {
             scenes: special::scenes,
@@ -75,6 +76,16 @@ fn areas() -> [Area; 5] {
                 "crates/elastocap-shape",
                 "crates/elastocap-springs",
                 "xtask/src/scenes/springs.rs",
+            ],
+        },
+        Area {
+            scenes: springs_bodies::scenes,
+            inputs: &[
+                SPECIAL,
+                "crates/elastocap-mesh",
+                "crates/elastocap-shape",
+                "crates/elastocap-springs",
+                "xtask/src/scenes/springs_bodies.rs",
             ],
         },
         Area {
