@@ -4,12 +4,12 @@
 
 use crate::ctx::Ctx;
 
+mod bodies;
 mod dispersion;
 mod mesh;
 mod shape;
 mod special;
 mod springs;
-mod springs_bodies;
 
 /// One reproducible figure.
 pub struct Scene {
@@ -79,13 +79,13 @@ fn areas() -> [Area; 6] {
             ],
         },
         Area {
-            scenes: springs_bodies::scenes,
+            scenes: bodies::scenes,
             inputs: &[
                 SPECIAL,
                 "crates/elastocap-mesh",
                 "crates/elastocap-shape",
                 "crates/elastocap-springs",
-                "xtask/src/scenes/springs_bodies.rs",
+                "xtask/src/scenes/bodies",
             ],
         },
         Area {
