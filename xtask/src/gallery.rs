@@ -94,6 +94,11 @@ pub fn caption(scene: &str) -> &'static str {
              activity, its profile against the slice-by-slice cylinder model with the network's \
              own μ and surface stress, and the local exponent against the 1/4 of Eq. cusp."
         }
+        "continuum-limit" => {
+            "Towards the continuum: the α_m = 0.4 sweep of the ball at several mesh spacings \
+             (three seeds each) with k_m ∝ a², B_m ∝ a⁻³, the transition extrapolated to a → 0 \
+             beside the continuum theory's l = 2 threshold and critical point at the measured μ."
+        }
         "figS-mesh" => {
             "Cut-through of the meshed ball used in the simulations (R = 1, a = 0.2): \
              pre-stressed surface springs blue, bulk springs orange; dihedral-angle and \

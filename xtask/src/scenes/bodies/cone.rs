@@ -247,18 +247,65 @@ pub(super) fn cone_sharpening(ctx: &mut Ctx) -> anyhow::Result<()> {
     );
     let slice_width = 2.0 * edge;
     ctx.param("slice_width", slice_width);
+    // With the paper's bending and without it (the paper's cusp argument has no bending).
+    let kappas = [material.kappa_m, 0.0];
+    let pb = ctx.progress((kappas.len() * opts.grid().len()) as u64, "cone sweeps");
+    let mut all = Vec::new();
+    let mut charts = Vec::new();
+    for (row, &kappa_m) in kappas.iter().enumerate() {
+        let m = Material {
+            kappa_m,
+            ..material
+        };
+        let (profiles, all_converged) = cone_sweep(&mesh, &parts, m, mu, &opts, slice_width, &pb)?;
+        let summary: Vec<serde_json::Value> = profiles
+            .iter()
+            .map(|p| {
+                json!({"lambda_m": p.lambda_m, "gamma": p.gamma, "l_gamma": p.l_gamma,
+                       "tip_length": p.tip_length, "converged": p.converged,
+                       "inverted_cells": p.inverted_cells, "tip_height": p.tip_height,
+                       "exponent": p.exponent, "model_exponent": p.model_exponent,
+                       "model_window_exponent": p.model_window_exponent, "window": p.window})
+            })
+            .collect();
+        all.push(json!({"kappa_m": kappa_m, "all_converged": all_converged,
+                        "summary": summary, "profiles": profiles}));
+        let letters = if row == 0 {
+            ["a", "b", "c"]
+        } else {
+            ["d", "e", "f"]
+        };
+        charts.extend(cone_charts(&profiles, kappa_m, letters));
+    }
+    pb.finish_and_clear();
+    ctx.param("seconds", t0.elapsed().as_secs_f64());
+    ctx.data("runs", &all);
+    plot::save(ctx, "", 2, 3, &charts)?;
+    Ok(())
+}
+
+/// The sweep of the pinned cone with the profile at every accepted step.
+fn cone_sweep(
+    mesh: &TetMesh,
+    parts: &ConeParts,
+    material: Material,
+    mu: f64,
+    opts: &SweepOptions,
+    slice_width: f64,
+    pb: &indicatif::ProgressBar,
+) -> anyhow::Result<(Vec<Profile>, bool)> {
+    let c = conventions();
     let mut profiles = Vec::new();
     let mut err = None;
-    let mut model = Model::new(&mesh, material, c, opts.from)?;
+    let mut model = Model::new(mesh, material, c, opts.from)?;
     let mut x = model.rest_positions().to_vec();
-    let pb = ctx.progress(opts.grid().len() as u64, "cone sweep");
-    let mut probe = Model::new(&mesh, material, c, opts.from)?;
-    let records = sweep(&mut model, &mut x, &opts, |r, xs| {
+    let mut probe = Model::new(mesh, material, c, opts.from)?;
+    let records = sweep(&mut model, &mut x, opts, |r, xs| {
         pb.inc(1);
         let mut one = || -> anyhow::Result<Profile> {
             probe.set_lambda_m(r.lambda_m)?;
             let gamma = model_surface_stress(&probe);
-            profile(&mesh, &parts, xs, slice_width, gamma, mu, r)
+            profile(mesh, parts, xs, slice_width, gamma, mu, r)
         };
         match one() {
             Ok(p) => profiles.push(p),
@@ -266,38 +313,33 @@ pub(super) fn cone_sharpening(ctx: &mut Ctx) -> anyhow::Result<()> {
         }
         Ok(())
     })?;
-    pb.finish_and_clear();
     if let Some(e) = err {
         return Err(e);
     }
-    ctx.param("seconds", t0.elapsed().as_secs_f64());
-    let summary: Vec<serde_json::Value> = profiles
-        .iter()
-        .map(|p| {
-            json!({"lambda_m": p.lambda_m, "gamma": p.gamma, "l_gamma": p.l_gamma,
-                   "tip_length": p.tip_length, "converged": p.converged,
-                   "inverted_cells": p.inverted_cells, "tip_height": p.tip_height,
-                   "exponent": p.exponent, "model_exponent": p.model_exponent,
-                   "model_window_exponent": p.model_window_exponent, "window": p.window})
-        })
-        .collect();
-    ctx.data("summary", &summary);
-    ctx.data("all_converged", records.iter().all(|r| r.report.converged));
-    ctx.data("profiles", &profiles);
+    Ok((profiles, records.iter().all(|r| r.report.converged)))
+}
 
+/// The three panels of one sweep: profile, stretch per slice, Z against R.
+fn cone_charts(profiles: &[Profile], kappa_m: f64, letters: [&str; 3]) -> Vec<Chart> {
     // a: profile (R, −Z); b: stretch against z; c: ln Z against ln R.
     let mut prof = Chart::new(
-        "a  profile: simulation (points), slice model (lines)",
+        &format!(
+            "{}  κ_m = {kappa_m}: profile, simulation (points), slice model (lines)",
+            letters[0]
+        ),
         Axis::lin("distance from the axis R"),
         Axis::lin("depth below the tip −Z"),
     );
     let mut stretch = Chart::new(
-        "b  axial stretch of each slice",
+        &format!(
+            "{}  κ_m = {kappa_m}: axial stretch of each slice",
+            letters[1]
+        ),
         Axis::log("undeformed depth below the tip z"),
         Axis::log("stretch dZ/dz"),
     );
     let mut cusp = Chart::new(
-        "c  Z against R (Eq. cusp)",
+        &format!("{}  κ_m = {kappa_m}: Z against R (Eq. cusp)", letters[2]),
         Axis::log("deformed radius R"),
         Axis::log("depth below the tip Z"),
     );
@@ -379,8 +421,7 @@ pub(super) fn cone_sharpening(ctx: &mut Ctx) -> anyhow::Result<()> {
     prof.legend = Legend::Outside;
     stretch.legend = Legend::None;
     cusp.legend = Legend::LowerRight;
-    plot::save(ctx, "", 1, 3, &[prof, stretch, cusp])?;
-    Ok(())
+    vec![prof, stretch, cusp]
 }
 
 #[cfg(test)]

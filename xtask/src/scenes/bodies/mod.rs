@@ -18,10 +18,16 @@
 
 use super::Scene;
 use anyhow::anyhow;
-use elastocap_springs::{BendingReference, Conventions, SpringConstant};
+use elastocap_mesh::{Solid, TetMesh, mesh_solid};
+use elastocap_springs::continuum::model_surface_stress;
+use elastocap_springs::sweep::{SweepOptions, sweep};
+use elastocap_springs::{BendingReference, Conventions, Material, Model, SpringConstant};
+use serde::Serialize;
 use serde_json::json;
+use std::time::Instant;
 
 mod cone;
+mod limit;
 mod universality;
 
 pub(super) fn scenes() -> Vec<Scene> {
@@ -37,6 +43,12 @@ pub(super) fn scenes() -> Vec<Scene> {
             figure: "Fig. 1f (Eq. cusp), simulated",
             about: "a pinned truncated cone of the ball-spring model under increasing activity: profile against the slice-by-slice cylinder model and the local exponent against 1/4",
             run: cone::cone_sharpening,
+        },
+        Scene {
+            name: "continuum-limit",
+            figure: "Fig. Nonlineartheory e towards a → 0",
+            about: "the α_m = 0.4 ball sweep at several mesh spacings and seeds with the continuum parameters held fixed: the transition extrapolated to a → 0 against the continuum theory",
+            run: limit::continuum_limit,
         },
     ]
 }
@@ -115,6 +127,156 @@ pub(super) fn signed_strain(s: [f64; 3]) -> f64 {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// A body's sweep to its first transition (universality, continuum-limit)
+
+/// One accepted step of a body's sweep.
+#[derive(Clone, Debug, Serialize)]
+pub(super) struct BodyStep {
+    pub(super) lambda_m: f64,
+    /// Surface stress of the network (negative: active).
+    pub(super) gamma: f64,
+    /// |γ̃_R| = |γ|/(μR) with the body's measured μ and R the equal-volume radius (1).
+    pub(super) gamma_r_abs: f64,
+    pub(super) gyration_axes: [f64; 3],
+    pub(super) signed_strain: f64,
+    pub(super) lowest_eigenvalue: Option<f64>,
+    pub(super) converged: bool,
+    pub(super) inverted_cells: usize,
+}
+
+/// |signed strain| above which a body has left the spherical top: the transition.
+const TRANSITION_STRAIN: f64 = 0.25;
+/// Accepted steps followed past the transition (to see where the new branch goes).
+const STEPS_PAST: usize = 2;
+
+/// A body's sweep to its first transition.
+#[derive(Clone, Debug, Serialize)]
+pub(super) struct BodyRun {
+    pub(super) body: &'static str,
+    pub(super) alpha_m: f64,
+    pub(super) vertices: usize,
+    pub(super) mu: f64,
+    pub(super) steps: Vec<BodyStep>,
+    /// λ_m of the last step with |strain| ≤ TRANSITION_STRAIN and of the first beyond it.
+    pub(super) transition: Option<(f64, f64)>,
+    /// |γ̃_R| at the transition's midpoint.
+    pub(super) transition_gamma_r_abs: Option<f64>,
+    /// The sweep found a fold there (a jump that does not shrink with the step: a
+    /// snap-through), not a fast continuous change.
+    pub(super) snap_through: bool,
+    /// Signed strain just before and just after the transition.
+    pub(super) strain_before: Option<f64>,
+    pub(super) strain_after: Option<f64>,
+    /// "prolate" or "oblate": the shape the transition selects.
+    pub(super) selected: Option<&'static str>,
+    /// The sweep stopped after two consecutive relaxations that did not converge.
+    pub(super) stopped_unconverged: bool,
+    pub(super) seconds: f64,
+}
+
+pub(super) fn body_mesh(body: &str, edge: f64) -> anyhow::Result<TetMesh> {
+    let solid = match body {
+        "ball" => Solid::Ball { radius: 1.0 },
+        // Half extent (π/6)^{1/3}: the volume 4π/3 of the unit ball.
+        _ => Solid::Cuboid {
+            half_extents: [(std::f64::consts::PI / 6.0).cbrt(); 3],
+        },
+    };
+    Ok(mesh_solid(&solid, edge, SEED)?)
+}
+
+pub(super) fn body_run(
+    body: &'static str,
+    mesh: &TetMesh,
+    mu: f64,
+    material: Material,
+    opts: &SweepOptions,
+) -> anyhow::Result<BodyRun> {
+    let alpha_m = material.alpha_m;
+    let t0 = Instant::now();
+    let mut model = Model::new(mesh, material, conventions(), opts.from)?;
+    let mut x = model.rest_positions().to_vec();
+    let mut steps = Vec::new();
+    let mut transition = None;
+    let mut snap_through = false;
+    let mut strain_before = None;
+    let mut strain_after = None;
+    let mut last: Option<(f64, f64)> = None; // (λ_m, strain) of the last converged step
+    let mut past = 0;
+    let mut failures = 0;
+    let mut stopped_unconverged = false;
+    let mut done = false;
+    let result = sweep(&mut model, &mut x, opts, |r, xs| {
+        let axes = gyration_axes(xs).map_err(|e| elastocap_springs::Error::InvalidInput {
+            what: e.to_string(),
+        })?;
+        let s = signed_strain(axes);
+        steps.push(BodyStep {
+            lambda_m: r.lambda_m,
+            gamma: r.gamma_stress,
+            gamma_r_abs: r.gamma_stress.abs() / mu,
+            gyration_axes: axes,
+            signed_strain: s,
+            lowest_eigenvalue: r.report.lowest_eigenvalue,
+            converged: r.report.converged,
+            inverted_cells: r.inverted_cells,
+        });
+        let stop = |what: &str| elastocap_springs::Error::InvalidInput { what: what.into() };
+        if !r.report.converged {
+            failures += 1;
+            if failures >= 2 {
+                stopped_unconverged = true;
+                return Err(stop("two consecutive relaxations did not converge"));
+            }
+            return Ok(());
+        }
+        failures = 0;
+        if transition.is_some() {
+            past += 1;
+        } else if s.abs() > TRANSITION_STRAIN {
+            transition = Some((last.map_or(opts.from, |l| l.0), r.lambda_m));
+            snap_through = r.fold.is_some() || r.snap_through;
+            strain_before = last.map(|l| l.1);
+            strain_after = Some(s);
+        }
+        last = Some((r.lambda_m, s));
+        if past >= STEPS_PAST {
+            done = true;
+            return Err(stop("followed past the transition"));
+        }
+        Ok(())
+    });
+    if let Err(e) = result
+        && !done
+        && !stopped_unconverged
+    {
+        return Err(e.into());
+    }
+    let transition_gamma_r_abs = match transition {
+        Some((a, b)) => {
+            model.set_lambda_m(0.5 * (a + b))?;
+            Some(model_surface_stress(&model).abs() / mu)
+        }
+        None => None,
+    };
+    Ok(BodyRun {
+        body,
+        alpha_m,
+        vertices: mesh.vertices.len(),
+        mu,
+        steps,
+        transition,
+        transition_gamma_r_abs,
+        snap_through,
+        strain_before,
+        selected: strain_after.map(|s| if s >= 0.0 { "prolate" } else { "oblate" }),
+        strain_after,
+        stopped_unconverged,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
+}
+
 /// Least-squares slope of ln y against ln x over the points with x, y > 0 (`None` for fewer
 /// than three).
 pub(super) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
@@ -139,6 +301,27 @@ pub(super) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_cube_mesh_is_a_spherical_top_and_a_stretch_is_seen_with_its_sign() {
+        // A cube's gyration tensor is isotropic (its vertices fill it with cubic symmetry up to
+        // the disorder of the mesh), so the strain at rest is small; a volume-preserving
+        // stretch along y by 1.2 gives ln(1.2^{3/2}) = 0.2735 exactly for an isotropic cloud.
+        let mesh = body_mesh("cube", 0.3).unwrap();
+        let x: Vec<f64> = mesh.vertices.iter().flatten().copied().collect();
+        let s0 = signed_strain(gyration_axes(&x).unwrap());
+        assert!(s0.abs() < 0.03, "rest strain {s0}");
+        let l: f64 = 1.2;
+        let stretch = |x: &[f64], l: f64| -> Vec<f64> {
+            x.chunks_exact(3)
+                .flat_map(|p| [p[0] / l.sqrt(), p[1] * l, p[2] / l.sqrt()])
+                .collect()
+        };
+        let sp = signed_strain(gyration_axes(&stretch(&x, l)).unwrap());
+        assert!((sp - 1.5 * l.ln()).abs() < 0.03, "prolate {sp}");
+        let so = signed_strain(gyration_axes(&stretch(&x, 1.0 / l)).unwrap());
+        assert!((so + 1.5 * l.ln()).abs() < 0.03, "oblate {so}");
+    }
 
     #[test]
     fn slope_fit_recovers_a_power_law_and_refuses_too_few_points() {

@@ -1,0 +1,337 @@
+//! `continuum-limit`: the α_m = 0.4 sweep of the ball at several mesh spacings with the
+//! microscopic parameters scaled so that the continuum parameters stay fixed, several seeds
+//! each; the transition extrapolated to a → 0 and set beside the continuum theory's thresholds
+//! at the measured μ (see the [parent](super)).
+//!
+//! Scaling (under k ∝ r₀², `rest_length_squared`): the measured μ of these meshes scales as
+//! k_m/a³ (Eq. DimensionalAnalysis; with k_m ∝ a² it still grew as ā^{−1.15} between ā = 0.57
+//! and 0.47), so the scene takes k_m ∝ a³ (μ fixed), B_m ∝ a⁻³ (B ~ B_m a³), κ_m and α_m fixed
+//! (κ ~ κ_m, Eq. kappamtokappa), and measures μ on every mesh, so that "μ stays fixed" is
+//! checked, not assumed. The surface stress of the pre-stressed network then falls as k_m/a²
+//! ∝ a at fixed λ_m: a finer mesh needs a smaller λ_m for the same |γ̃_R|.
+
+use super::{BodyRun, MU_STRAIN, body_run, conventions, conventions_json};
+use crate::ctx::Ctx;
+use crate::plot::{self, Axis, Chart, Legend, Series, color};
+use anyhow::anyhow;
+use elastocap_mesh::{Solid, ball, edge_for_vertices};
+use elastocap_shape::critical_point;
+use elastocap_springs::continuum::{lattice_kappa, paper_kappa};
+use elastocap_springs::measure::measure_moduli;
+use elastocap_springs::sweep::SweepOptions;
+use elastocap_springs::{Material, Model};
+use rayon::prelude::*;
+use serde::Serialize;
+use serde_json::json;
+use std::time::Instant;
+
+/// The α_m of the paper's fitted sweep.
+const ALPHA_M: f64 = 0.4;
+/// Γ_c(2) = −19/20: the l = 2 threshold of Eq. DispersionSphere at κ̃_R = 0
+/// (docs/paper-corrections.md); with bending γ̃_R,c = Γ_c(2) − 6κ̃_R.
+const GAMMA_C2: f64 = -0.95;
+
+/// The material at mesh edge `edge`, scaled from the paper's at `edge0` (k_m ∝ a³,
+/// B_m ∝ a⁻³).
+fn scaled_material(edge: f64, edge0: f64) -> Material {
+    let s = edge / edge0;
+    Material {
+        k_m: 0.013 * s * s * s,
+        alpha_m: ALPHA_M,
+        kappa_m: 2.5,
+        b_m: 5e4 / (s * s * s),
+    }
+}
+
+/// One (edge, seed) run.
+#[derive(Clone, Debug, Serialize)]
+struct LimitRun {
+    edge: f64,
+    seed: u64,
+    vertices: usize,
+    edge_mean: f64,
+    material: [f64; 4],
+    mu: f64,
+    run: BodyRun,
+}
+
+/// Mean and sample standard deviation.
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    if v.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let m = v.iter().sum::<f64>() / n;
+    let s = if v.len() > 1 {
+        (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+    } else {
+        0.0
+    };
+    (m, s)
+}
+
+/// Least-squares fit y = c₀ + c₁x (+ c₂x²): coefficients and the standard error of c₀ from
+/// the residuals (None with too few points).
+fn poly_fit(pts: &[(f64, f64)], degree: usize) -> Option<(Vec<f64>, f64)> {
+    let n = pts.len();
+    let p = degree + 1;
+    if n <= p {
+        return None;
+    }
+    let a = nalgebra::DMatrix::from_fn(n, p, |i, j| pts[i].0.powi(j as i32));
+    let y = nalgebra::DVector::from_iterator(n, pts.iter().map(|q| q.1));
+    let ata = a.transpose() * &a;
+    let inv = ata.try_inverse()?;
+    let c = &inv * a.transpose() * &y;
+    let r = &y - &a * &c;
+    let s2 = r.norm_squared() / (n - p) as f64;
+    Some((c.iter().copied().collect(), (s2 * inv[(0, 0)]).sqrt()))
+}
+
+pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
+    let edge0 = edge_for_vertices(&Solid::Ball { radius: 1.0 }, super::VERTICES)?;
+    let (edges, seeds, step): (Vec<f64>, Vec<u64>, f64) = if ctx.quick {
+        (vec![0.55, 0.5, 0.45], vec![1, 2], 0.1)
+    } else {
+        (vec![0.35, 0.3, 0.25, edge0, 0.18], vec![1, 2, 3], 0.025)
+    };
+    let opts = SweepOptions {
+        from: 1.0,
+        to: 0.3,
+        step,
+        min_step: step / 16.0,
+        ..Default::default()
+    };
+    let c = conventions();
+    ctx.param("edges", &edges);
+    ctx.param("paper_edge", edge0);
+    ctx.param("seeds", &seeds);
+    ctx.param("alpha_m", ALPHA_M);
+    ctx.param(
+        "scaling",
+        "k_m = 0.013 (edge/edge0)³, B_m = 5e4 (edge0/edge)³, κ_m = 2.5, α_m = 0.4; edge0 = the paper mesh's edge (661 vertices)",
+    );
+    ctx.param("conventions", conventions_json(&c));
+    ctx.param(
+        "sweep",
+        json!({"from": opts.from, "to": opts.to, "step": opts.step,
+               "gradient_tol": opts.newton.gradient_tol,
+               "stop": "two accepted steps past the first |strain| > 0.25, or two consecutive unconverged relaxations"}),
+    );
+    let t0 = Instant::now();
+    let jobs: Vec<(f64, u64)> = edges
+        .iter()
+        .flat_map(|&e| seeds.iter().map(move |&s| (e, s)))
+        .collect();
+    let pb = ctx.progress(jobs.len() as u64, "sweeps");
+    let runs: Vec<LimitRun> = jobs
+        .par_iter()
+        .map(|&(edge, seed)| -> anyhow::Result<LimitRun> {
+            let mesh = ball(1.0, edge, seed)?;
+            let material = scaled_material(edge, edge0);
+            let mm = measure_moduli(&mesh, material, c, MU_STRAIN, 1e-10)?;
+            if mm.runs.iter().any(|r| !r.converged) {
+                return Err(anyhow!(
+                    "a μ calibration relaxation did not converge (edge {edge}, seed {seed})"
+                ));
+            }
+            let edge_mean = Model::new(&mesh, material, c, 1.0)?.edge_mean();
+            let run = body_run("ball", &mesh, mm.mu_spheroid, material, &opts)?;
+            pb.inc(1);
+            Ok(LimitRun {
+                edge,
+                seed,
+                vertices: mesh.vertices.len(),
+                edge_mean,
+                material: [
+                    material.k_m,
+                    material.alpha_m,
+                    material.kappa_m,
+                    material.b_m,
+                ],
+                mu: mm.mu_spheroid,
+                run,
+            })
+        })
+        .collect::<anyhow::Result<_>>()?;
+    pb.finish_and_clear();
+    ctx.param("seconds", t0.elapsed().as_secs_f64());
+
+    // Per spacing: μ and the transition, mean ± std over seeds.
+    let mut per_edge = Vec::new();
+    let mut pts = Vec::new();
+    for &e in &edges {
+        let mine: Vec<&LimitRun> = runs.iter().filter(|r| r.edge == e).collect();
+        let mus: Vec<f64> = mine.iter().map(|r| r.mu).collect();
+        let abar: Vec<f64> = mine.iter().map(|r| r.edge_mean).collect();
+        let g: Vec<f64> = mine
+            .iter()
+            .filter_map(|r| r.run.transition_gamma_r_abs)
+            .collect();
+        let (mu_m, mu_s) = mean_std(&mus);
+        let (a_m, _) = mean_std(&abar);
+        let (g_m, g_s) = mean_std(&g);
+        for r in &mine {
+            if let Some(v) = r.run.transition_gamma_r_abs {
+                pts.push((r.edge_mean, v));
+            }
+        }
+        per_edge.push(json!({
+            "edge": e, "edge_mean": a_m, "vertices": mine.iter().map(|r| r.vertices).collect::<Vec<_>>(),
+            "mu_mean": mu_m, "mu_std": mu_s,
+            "transition_gamma_r_abs_mean": g_m, "transition_gamma_r_abs_std": g_s,
+            "transitions": g.len(), "runs": mine.len(),
+            "selected": mine.iter().map(|r| r.run.selected).collect::<Vec<_>>(),
+            "snap_through": mine.iter().map(|r| r.run.snap_through).collect::<Vec<_>>(),
+        }));
+    }
+    let lin = poly_fit(&pts, 1);
+    let quad = poly_fit(&pts, 2);
+    let mu_all: Vec<f64> = runs.iter().map(|r| r.mu).collect();
+    let (mu_bar, mu_sd) = mean_std(&mu_all);
+    // The continuum theory at the measured μ: κ̃_R with the lattice κ = √3κ_m/2 and with
+    // Eq. kappamtokappa's κ_m/(2√3); the l = 2 threshold and the critical point.
+    let theory = |kappa: f64, name: &str| -> anyhow::Result<serde_json::Value> {
+        let kr = kappa / mu_bar;
+        // No critical point with 0 ≤ α̃* ≤ 1 at large κ̃_R: recorded, not an error.
+        let (g_star, a_star, why) = match critical_point(kr) {
+            Ok((g, a)) => (Some(g.abs()), Some(a), None),
+            Err(e) => (None, None, Some(e.to_string())),
+        };
+        Ok(json!({"kappa": name, "kappa_value": kappa, "kappa_r": kr,
+                  "l2_threshold_gamma_r_abs": -(GAMMA_C2 - 6.0 * kr),
+                  "critical_gamma_r_abs": g_star, "critical_alpha": a_star,
+                  "no_critical_point": why}))
+    };
+    let th = [
+        theory(lattice_kappa(2.5), "lattice √3κ_m/2")?,
+        theory(paper_kappa(2.5), "Eq. kappamtokappa κ_m/(2√3)")?,
+    ];
+    let extrapolated = lin.as_ref().map(|(c, se)| (c[0], *se));
+    ctx.data("per_edge", &per_edge);
+    ctx.data(
+        "extrapolation",
+        json!({
+            "variable": "mean edge ā of each mesh",
+            "linear": lin.as_ref().map(|(c, se)| json!({"intercept": c[0], "slope": c[1], "intercept_se": se})),
+            "quadratic": quad.as_ref().map(|(c, se)| json!({"intercept": c[0], "intercept_se": se, "coefficients": c})),
+            "model_spread": match (&lin, &quad) {
+                (Some((l, _)), Some((q, _))) => Some((l[0] - q[0]).abs()),
+                _ => None,
+            },
+        }),
+    );
+    ctx.data("mu", json!({"mean": mu_bar, "std": mu_sd}));
+    ctx.data("theory", &th);
+    if let Some((g0, se)) = extrapolated {
+        let gaps: Vec<serde_json::Value> = th
+            .iter()
+            .map(|t| {
+                json!({"kappa": t["kappa"],
+                       "gap_to_critical": t["critical_gamma_r_abs"].as_f64().map(|g| g0 - g),
+                       "gap_to_l2_threshold": t["l2_threshold_gamma_r_abs"].as_f64().map(|g| g0 - g),
+                       "extrapolation_se": se})
+            })
+            .collect();
+        ctx.data("gap", gaps);
+    }
+    ctx.data("runs", &runs);
+
+    // a: transition against ā with the extrapolation and the theory's lines; b: μ against ā;
+    // c: the strain against |γ̃_R| per spacing (seed 1).
+    let amax = runs.iter().map(|r| r.edge_mean).fold(0.0, f64::max) * 1.1;
+    let mut tr = Chart::new(
+        "a  transition against mesh spacing",
+        Axis::lin("mean edge ā").range(0.0, amax),
+        Axis::lin("|γ̃_R| at the transition"),
+    )
+    .with(Series::points("runs (each seed)", pts.clone(), color(0)));
+    if let Some((c, _)) = &lin {
+        tr = tr.with(Series::line(
+            "linear extrapolation",
+            vec![(0.0, c[0]), (amax, c[0] + c[1] * amax)],
+            color(0),
+        ));
+    }
+    for (i, t) in th.iter().enumerate() {
+        let l2 = t["l2_threshold_gamma_r_abs"].as_f64().unwrap_or(f64::NAN);
+        let k = t["kappa"].as_str().unwrap_or("");
+        if let Some(g) = t["critical_gamma_r_abs"].as_f64() {
+            tr = tr.with(Series::dashed(
+                &format!("critical point, {k}"),
+                vec![(0.0, g), (amax, g)],
+                color(i + 1),
+            ));
+        }
+        tr = tr.with(Series::dashed(
+            &format!("l = 2 threshold, {k}"),
+            vec![(0.0, l2), (amax, l2)],
+            color(i + 3),
+        ));
+    }
+    tr.legend = Legend::Outside;
+    let mut mu = Chart::new(
+        "b  measured μ (k_m ∝ a³)",
+        Axis::lin("mean edge ā").range(0.0, amax),
+        Axis::lin("μ"),
+    )
+    .with(Series::points(
+        "spheroid calibration",
+        runs.iter().map(|r| (r.edge_mean, r.mu)).collect(),
+        color(2),
+    ));
+    mu.legend = Legend::LowerRight;
+    let mut br = Chart::new(
+        "c  shape against activity (seed 1)",
+        Axis::lin("|γ̃_R|"),
+        Axis::lin("signed strain (> 0 prolate)"),
+    );
+    for (i, r) in runs.iter().filter(|r| r.seed == seeds[0]).enumerate() {
+        let mut s = Series::line(
+            &format!("ā = {:.3}", r.edge_mean),
+            r.run
+                .steps
+                .iter()
+                .filter(|s| s.converged)
+                .map(|s| (s.gamma_r_abs, s.signed_strain))
+                .collect(),
+            plot::viridis(i as f64 / (edges.len().max(2) - 1) as f64),
+        );
+        s.style = plot::Style::LinePoints;
+        br = br.with(s);
+    }
+    br.legend = Legend::Outside;
+    plot::save(ctx, "", 1, 3, &[tr, mu, br])?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polynomial_fit_recovers_exact_lines_and_quadratics() {
+        let pts: Vec<(f64, f64)> = (0..6)
+            .map(|i| (i as f64 * 0.1, 2.0 - 3.0 * i as f64 * 0.1))
+            .collect();
+        let (c, se) = poly_fit(&pts, 1).unwrap();
+        assert!((c[0] - 2.0).abs() < 1e-12 && (c[1] + 3.0).abs() < 1e-12 && se < 1e-10);
+        let q: Vec<(f64, f64)> = (0..6)
+            .map(|i| {
+                let x = i as f64 * 0.1;
+                (x, 1.0 + x + 4.0 * x * x)
+            })
+            .collect();
+        let (c, _) = poly_fit(&q, 2).unwrap();
+        assert!((c[0] - 1.0).abs() < 1e-10 && (c[2] - 4.0).abs() < 1e-9);
+        assert!(poly_fit(&q[..2], 1).is_none());
+    }
+
+    #[test]
+    fn the_scaling_keeps_the_paper_material_at_the_paper_edge() {
+        let m = scaled_material(0.233, 0.233);
+        assert_eq!(m, Material::paper(ALPHA_M));
+        let h = scaled_material(0.1165, 0.233);
+        assert!((h.k_m - 0.013 / 8.0).abs() < 1e-15 && (h.b_m - 4e5).abs() < 1e-6);
+    }
+}
