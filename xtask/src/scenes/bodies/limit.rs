@@ -93,13 +93,15 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
     let (edges, seeds, step): (Vec<f64>, Vec<u64>, f64) = if ctx.quick {
         (vec![0.55, 0.5, 0.45], vec![1, 2], 0.1)
     } else {
-        (vec![0.35, 0.3, 0.25, edge0, 0.18], vec![1, 2, 3], 0.025)
+        (vec![0.35, 0.3, 0.25, edge0], vec![1, 2, 3], 0.025)
     };
     let opts = SweepOptions {
         from: 1.0,
         to: 0.3,
         step,
-        min_step: step / 16.0,
+        // A step that does not converge is halved twice, not four times: past the cube's
+        // transition every relaxation fails, each failing one costs the full iteration budget.
+        min_step: step / 4.0,
         ..Default::default()
     };
     let c = conventions();

@@ -33,7 +33,9 @@ pub(super) fn universality(ctx: &mut Ctx) -> anyhow::Result<()> {
         from: 1.0,
         to: 0.3,
         step,
-        min_step: step / 16.0,
+        // A step that does not converge is halved twice, not four times: past the cube's
+        // transition every relaxation fails, each failing one costs the full iteration budget.
+        min_step: step / 4.0,
         ..Default::default()
     };
     let c = conventions();
