@@ -18,6 +18,7 @@ pub mod kappa_fit;
 pub mod measure;
 mod model;
 pub mod solve;
+pub mod spectrum;
 pub mod sweep;
 
 pub use error::Error;

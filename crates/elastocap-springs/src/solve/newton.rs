@@ -671,6 +671,69 @@ impl Newton {
         Ok(self.lanczos_lowest())
     }
 
+    /// Factorises H + `shift`·I on the free dofs at `x` for exactly this shift (no search):
+    /// `Ok(true)` when it is numerically positive definite, `Ok(false)` (and no factorisation
+    /// held) when a pivot is not positive. For shift-invert iterations
+    /// ([`crate::spectrum`]), which then solve with [`Newton::solve_shifted`].
+    ///
+    /// Errors: as [`Newton::factorize_at`], and a shift that is not finite
+    /// ([`Error::InvalidParameter`]).
+    pub fn factorize_shifted_at(
+        &mut self,
+        obj: &impl Objective,
+        x: &[f64],
+        shift: f64,
+    ) -> Result<bool, Error> {
+        if !shift.is_finite() {
+            return Err(Error::InvalidParameter {
+                name: "shift",
+                value: shift,
+                allowed: "a finite number",
+            });
+        }
+        check_x(x, self.pattern.n)?;
+        if self.free.is_empty() {
+            return Ok(true);
+        }
+        if !self.eval_hessian(obj, x) {
+            self.factor_shift = None;
+            return Err(Error::InvalidInput {
+                what: "the Hessian at x is not finite".into(),
+            });
+        }
+        let Some(factor) = self.factor.as_mut() else {
+            return Ok(true);
+        };
+        self.h_fac.copy_from_slice(&self.h_red);
+        for &k in &self.reduced.diag {
+            self.h_fac[k] += shift;
+        }
+        let ok = factor.factorize(&self.reduced.pattern, &self.h_fac);
+        self.factor_shift = ok.then_some(shift);
+        Ok(ok)
+    }
+
+    /// Solves (H + τI) y = `rhs` on the free dofs with the factorisation the solver holds,
+    /// whatever its shift τ ([`Newton::factor_shift`]): `rhs` (full length) is overwritten with
+    /// y, zero on the fixed dofs. Returns `false`, leaving `rhs` unchanged, without a
+    /// factorisation or when `rhs` has the wrong length.
+    pub fn solve_shifted(&mut self, rhs: &mut [f64]) -> bool {
+        if rhs.len() != self.pattern.n || self.factor_shift.is_none() {
+            return false;
+        }
+        let Some(factor) = self.factor.as_mut() else {
+            rhs.fill(0.0);
+            return true;
+        };
+        let mut y: Vec<f64> = self.free.iter().map(|&i| rhs[i]).collect();
+        factor.solve(&mut y);
+        rhs.fill(0.0);
+        for (&i, v) in self.free.iter().zip(y) {
+            rhs[i] = v;
+        }
+        true
+    }
+
     /// Shift τ of the factorisation the solver holds now (0 = the Hessian itself, positive
     /// definite); `None` before the first or after a failed one.
     pub fn factor_shift(&self) -> Option<f64> {
@@ -1165,6 +1228,37 @@ mod tests {
         // Bad input is an error, not a panic.
         assert!(newton.factorize_at(&obj, &[f64::NAN; 40]).is_err());
         assert!(newton.factorize_at(&obj, &[0.0; 3]).is_err());
+    }
+
+    #[test]
+    fn factorize_shifted_at_solves_with_the_shifted_hessian() {
+        let n = 30;
+        let pi = std::f64::consts::PI;
+        let lam1 = 2.0 - 2.0 * (pi / (n + 1) as f64).cos();
+        let obj = tridiagonal_quadratic(n, 0.0);
+        let mut newton = Newton::new(&obj, opts(1e-10)).unwrap();
+        let x = vec![0.1; n];
+        let b0: Vec<f64> = (0..n).map(|i| (0.3 * i as f64).cos()).collect();
+        let mut b = b0.clone();
+        assert!(!newton.solve_shifted(&mut b), "nothing factorised yet");
+        // H + 0.5 I = tridiag(−1, 2.5, −1): positive definite.
+        assert!(newton.factorize_shifted_at(&obj, &x, 0.5).unwrap());
+        assert_eq!(newton.factor_shift(), Some(0.5));
+        assert!(newton.solve_shifted(&mut b));
+        for i in 0..n {
+            let left = if i > 0 { b[i - 1] } else { 0.0 };
+            let right = if i + 1 < n { b[i + 1] } else { 0.0 };
+            let r = 2.5 * b[i] - left - right - b0[i];
+            assert!(r.abs() <= 1e-12, "residual {r} at {i}");
+        }
+        // Below −λ_min the shifted matrix is indefinite: no factorisation is held.
+        assert!(!newton.factorize_shifted_at(&obj, &x, -1.5 * lam1).unwrap());
+        assert_eq!(newton.factor_shift(), None);
+        let mut b = b0.clone();
+        assert!(!newton.solve_shifted(&mut b));
+        assert_eq!(b, b0);
+        assert!(newton.factorize_shifted_at(&obj, &x, f64::NAN).is_err());
+        assert!(newton.factorize_shifted_at(&obj, &[0.0; 2], 0.0).is_err());
     }
 
     #[test]
