@@ -84,6 +84,13 @@ pub fn caption(scene: &str) -> &'static str {
              stiffness, surface model, bending reference): onset, fold, final shape and mesh \
              health of the α_m = 0 and 0.4 sweeps under each."
         }
+        "spectrum" => {
+            "Beyond the paper: the lowest eigenvalues of the Hessian of the relaxed ball-spring \
+             ball (rigid motions removed) along the α_m = 0.4 sweep, each mode coloured by the \
+             polar number l of its surface displacement, against |γ̃_R|; dashed: where the static \
+             limit of Eq. DispersionSphere puts the l = 2 instability with the measured μ and \
+             several bending moduli κ; solid: the fold of the sweep."
+        }
         "figS-mesh" => {
             "Cut-through of the meshed ball used in the simulations (R = 1, a = 0.2): \
              pre-stressed surface springs blue, bulk springs orange; dihedral-angle and \

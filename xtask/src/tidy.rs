@@ -51,7 +51,12 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("elastocap-mesh", &[]),
     (
         "elastocap-springs",
-        &["elastocap-special", "elastocap-shape", "elastocap-mesh"],
+        &[
+            "elastocap-special",
+            "elastocap-dispersion",
+            "elastocap-shape",
+            "elastocap-mesh",
+        ],
     ),
 ];
 

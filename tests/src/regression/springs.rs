@@ -1,14 +1,22 @@
 //! Regression checks of the spring-mesh model (`springs.*`): the paper's estimate of κ̃_R, the
-//! measured μ of the meshed ball and the κ̃_R fitted to the α_m = 0.4 sweep by the critical
-//! point (Methods, "Numerical Methods").
+//! measured μ of the meshed ball, the κ̃_R fitted to the α_m = 0.4 sweep by the critical
+//! point (Methods, "Numerical Methods"), and the l = 2 threshold of the ball's spectrum against
+//! Eq. DispersionSphere.
 
 use super::CheckFn;
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
+use elastocap_springs::continuum::model_surface_stress;
 use elastocap_springs::continuum::{dimensional_mu, paper_gamma, paper_kappa};
 use elastocap_springs::kappa_fit::kappa_r_from_fold;
 use elastocap_springs::measure::measure_moduli;
+use elastocap_springs::solve::{Newton, NewtonOptions};
+use elastocap_springs::spectrum::{
+    Spectrum, SpectrumOptions, effective_kappa, modes_at, predicted_threshold_gamma,
+    sweep_with_spectrum, zero_crossing,
+};
 use elastocap_springs::sweep::{SweepOptions, sweep};
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};
+use std::sync::OnceLock;
 
 /// The paper's mesh: ≈ 660 vertices (gmsh at size 0.2), matched by vertex count.
 const VERTICES: usize = 661;
@@ -58,6 +66,130 @@ pub fn fold_lambda_m() -> Result<f64, String> {
         .ok_or_else(|| "no snap-through down to lambda_m = 0.35".to_string())
 }
 
+/// The l = 2 threshold of the α_m = 0.4 sweep: measured on the spectrum and predicted by the
+/// static limit of Eq. DispersionSphere, as γ̃_R = γ/(μR) with the pinned-boundary μ.
+#[derive(Clone, Debug)]
+pub struct L2Threshold {
+    /// γ̃_R (< 0) where the lowest l = 2 eigenvalue of the accepted states before the fold,
+    /// extrapolated linearly in γ from its minimum and the state before, reaches zero.
+    pub measured: f64,
+    /// γ̃_R,c = Γ_c(2) − 6κ̃_R with κ the ball's effective κ (from its passive spectrum).
+    pub predicted: f64,
+}
+
+/// The passive l = 2 cluster mean (5 lowest l = 2 modes) of the paper's ball at λ_m, κ_m, and
+/// its surface stress.
+fn passive_l2(
+    mesh: &elastocap_mesh::TetMesh,
+    kappa_m: f64,
+    lambda_m: f64,
+) -> Result<(f64, f64), String> {
+    let e = |e: elastocap_springs::Error| e.to_string();
+    let mat = Material {
+        kappa_m,
+        ..Material::paper(0.4)
+    };
+    let model = Model::new(mesh, mat, conventions(), lambda_m).map_err(e)?;
+    let mut x = model.rest_positions().to_vec();
+    let o = NewtonOptions {
+        gradient_tol: 1e-10,
+        fixed: model.gauge_dofs(&x).map_err(e)?,
+        lowest_eigenvalue: false,
+        ..Default::default()
+    };
+    let rep = Newton::new(&model, o)
+        .map_err(e)?
+        .minimize(&model, &mut x)
+        .map_err(e)?;
+    if !rep.converged {
+        return Err(format!(
+            "passive relaxation at lambda_m = {lambda_m} did not converge"
+        ));
+    }
+    let opts = SpectrumOptions {
+        count: 16,
+        ..Default::default()
+    };
+    let mut sp = Spectrum::new(&model, opts).map_err(e)?;
+    let s = modes_at(&mut sp, &model, &x, None).map_err(e)?;
+    let m = s
+        .mean_of_l(2, 5)
+        .ok_or_else(|| format!("fewer than five l = 2 modes at lambda_m = {lambda_m}"))?;
+    Ok((model_surface_stress(&model), m))
+}
+
+/// Computes [`L2Threshold`] once per process.
+pub fn l2_threshold() -> Result<L2Threshold, String> {
+    static CACHE: OnceLock<Result<L2Threshold, String>> = OnceLock::new();
+    CACHE.get_or_init(compute_l2_threshold).clone()
+}
+
+fn compute_l2_threshold() -> Result<L2Threshold, String> {
+    let e = |e: elastocap_springs::Error| e.to_string();
+    let mesh = paper_ball()?;
+    let mu = measure_moduli(&mesh, Material::paper(0.4), conventions(), 0.01, 1e-8)
+        .map_err(e)?
+        .mu_spheroid;
+    // κ_eff from the passive l = 2 cluster with and without κ_m, the slope with κ_m.
+    let (g1, with1) = passive_l2(&mesh, 2.5, 1.0)?;
+    let (g2, with2) = passive_l2(&mesh, 2.5, 0.975)?;
+    let (_, without1) = passive_l2(&mesh, 0.0, 1.0)?;
+    let slope = (with1 - with2) / (g1 - g2);
+    let kappa_eff = effective_kappa(2, with1 - without1, slope, 1.0).map_err(e)?;
+    let predicted = predicted_threshold_gamma(2, mu, kappa_eff.max(0.0), 1.0).map_err(e)? / mu;
+    // The branch before the fold is the one continuously connected to the rest state, and
+    // relaxations converge on it from any nearby start: coarse steps down to λ_m = 0.5 (no
+    // shape jump, every step converged) reach the same state as the fine sweep, then steps of
+    // 0.005 with the spectrum locate the softening near the fold.
+    let mut model = Model::new(&mesh, Material::paper(0.4), conventions(), 1.0).map_err(e)?;
+    let mut x = model.rest_positions().to_vec();
+    let coarse = SweepOptions {
+        from: 1.0,
+        to: 0.5,
+        step: 0.05,
+        min_step: 0.05 / 16.0,
+        stop_after_snap: true,
+        ..Default::default()
+    };
+    let recs = sweep(&mut model, &mut x, &coarse, |_, _| Ok(())).map_err(e)?;
+    if recs.iter().any(|r| !r.ok() || r.snap_through) {
+        return Err("the coarse approach to lambda_m = 0.5 did not stay on the branch".into());
+    }
+    let fine = SweepOptions {
+        from: 0.5,
+        to: 0.4,
+        step: 0.005,
+        min_step: 0.005 / 16.0,
+        stop_after_snap: true,
+        ..Default::default()
+    };
+    let steps = sweep_with_spectrum(
+        &mut model,
+        &mut x,
+        &fine,
+        SpectrumOptions {
+            count: 6,
+            ..Default::default()
+        },
+        None,
+        |_, _| Ok(()),
+    )
+    .map_err(e)?;
+    let track: Vec<(f64, f64)> = steps
+        .iter()
+        .take_while(|s| !s.record.snap_through)
+        .filter_map(|s| {
+            let sp = s.spectrum.as_ref()?;
+            Some((s.record.gamma_stress, sp.lowest_of_l(2)?))
+        })
+        .collect();
+    let zero = zero_crossing(&track).ok_or("the l = 2 eigenvalue does not fall before the fold")?;
+    Ok(L2Threshold {
+        measured: zero / mu,
+        predicted,
+    })
+}
+
 pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
     vec![
         ("springs.kappa_r_estimate", || {
@@ -85,6 +217,12 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
                 return Err("a calibration relaxation did not converge".into());
             }
             Ok(m.mu_spheroid)
+        }),
+        ("springs.l2_threshold_gamma_r", || {
+            l2_threshold().map(|t| t.measured)
+        }),
+        ("springs.l2_threshold_gamma_r_predicted", || {
+            l2_threshold().map(|t| t.predicted)
         }),
         ("springs.fitted_kappa_r", || {
             let lm = fold_lambda_m()?;

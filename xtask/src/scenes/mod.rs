@@ -8,6 +8,7 @@ mod dispersion;
 mod mesh;
 mod shape;
 mod special;
+mod spectrum;
 mod springs;
 
 /// One reproducible figure.
@@ -42,7 +43,7 @@ struct Area {
 
 const SPECIAL: &str = "crates/elastocap-special";
 
-fn areas() -> [Area; 5] {
+fn areas() -> [Area; 6] {
     [
         Area {
             scenes: special::scenes,
@@ -71,10 +72,22 @@ fn areas() -> [Area; 5] {
             scenes: springs::scenes,
             inputs: &[
                 SPECIAL,
+                "crates/elastocap-dispersion",
                 "crates/elastocap-mesh",
                 "crates/elastocap-shape",
                 "crates/elastocap-springs",
                 "xtask/src/scenes/springs.rs",
+            ],
+        },
+        Area {
+            scenes: spectrum::scenes,
+            inputs: &[
+                SPECIAL,
+                "crates/elastocap-dispersion",
+                "crates/elastocap-mesh",
+                "crates/elastocap-shape",
+                "crates/elastocap-springs",
+                "xtask/src/scenes/spectrum.rs",
             ],
         },
         Area {

@@ -126,30 +126,51 @@ impl StateSpectrum {
             .filter(move |m| m.harmonics.dominant_l == l)
     }
 
-    /// The lowest eigenvalue of a mode of dominant polar number `l`, if one was found.
-    pub fn lowest_of_l(&self, l: u32) -> Option<f64> {
-        self.of_l(l).map(|m| m.eigenvalue).next()
+    /// The shape modes of polar number `l`: dominant l, and more of that l in the radial and
+    /// spheroidal families than in the toroidal one (the mode shapes of Eq. DispersionSphere;
+    /// a toroidal twist does not change the shape).
+    pub fn shape_modes_of_l(&self, l: u32) -> impl Iterator<Item = &Mode> {
+        self.of_l(l).filter(move |m| {
+            let b = &m.harmonics.by_l[l as usize];
+            b.radial + b.spheroidal >= b.toroidal
+        })
     }
 
-    /// Mean eigenvalue of the `n` lowest modes of dominant polar number `l` (e.g. the 2l + 1
-    /// of a cluster split by the mesh's disorder); `None` when fewer were found.
+    /// The lowest eigenvalue of a shape mode of polar number `l`, if one was found.
+    pub fn lowest_of_l(&self, l: u32) -> Option<f64> {
+        self.shape_modes_of_l(l).map(|m| m.eigenvalue).next()
+    }
+
+    /// Mean eigenvalue of the `n` lowest shape modes of polar number `l` (e.g. the 2l + 1 of a
+    /// cluster split by the mesh's disorder); `None` when fewer were found.
     pub fn mean_of_l(&self, l: u32, n: usize) -> Option<f64> {
-        let v: Vec<f64> = self.of_l(l).take(n).map(|m| m.eigenvalue).collect();
+        let v: Vec<f64> = self
+            .shape_modes_of_l(l)
+            .take(n)
+            .map(|m| m.eigenvalue)
+            .collect();
         (n > 0 && v.len() == n).then(|| v.iter().sum::<f64>() / n as f64)
     }
 }
 
-/// Where the line through the last two points (γ, λ) of `points` reaches λ = 0 (γ ordered as
-/// the sweep visits them); `None` with fewer than two points, an eigenvalue that does not fall
-/// along the last segment, or non-finite values.
+/// Where the eigenvalue of a sweep's states (γ, λ), in the order the sweep visits them, reaches
+/// λ = 0 by the line through the point of lowest λ and the one before it (the last two points
+/// of the softening, where a fast but continuous change of shape stiffens the branch again
+/// before the fold); `None` with fewer than two points up to the minimum, an eigenvalue that
+/// does not fall there, or non-finite values.
 ///
 /// ```
 /// use elastocap_springs::spectrum::zero_crossing;
-/// let z = zero_crossing(&[(0.0, 3.0), (-1.0, 2.0), (-2.0, 1.0)]).unwrap();
+/// let z = zero_crossing(&[(0.0, 3.0), (-1.0, 2.0), (-2.0, 1.0), (-3.0, 1.5)]).unwrap();
 /// assert!((z + 3.0).abs() < 1e-14);
 /// ```
 pub fn zero_crossing(points: &[(f64, f64)]) -> Option<f64> {
-    let [.., (g0, l0), (g1, l1)] = points else {
+    let imin = points
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.1.total_cmp(&b.1.1))?
+        .0;
+    let [.., (g0, l0), (g1, l1)] = &points[..=imin] else {
         return None;
     };
     // The eigenvalue must fall along the sweep; the zero is then ahead of the last point (or

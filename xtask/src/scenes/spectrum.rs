@@ -1,0 +1,405 @@
+//! Scene `spectrum`: the lowest non-rigid eigenvalues of the relaxed ball's Hessian along the
+//! α_m = 0.4 sweep, each mode labelled by its polar number l (vector spherical harmonics of its
+//! surface displacement), against |γ̃_R|, beside the static thresholds of Eq. DispersionSphere
+//! with the measured μ and several κ (`elastocap_springs::spectrum`).
+//!
+//! Also measured here, from the passive ball's own spectrum (λ_m = 1 and 1 − δ, with and
+//! without κ_m): the effective bending modulus κ and the shear modulus μ that the l = 2
+//! eigenvalue implies, against the lattice κ = √3κ_m/2, Eq. kappamtokappa's κ_m/(2√3) and the
+//! μ of the pinned-boundary calibration (`measure_moduli`).
+
+use super::Scene;
+use crate::ctx::Ctx;
+use crate::plot::{self, Axis, Chart, Legend, Series, color};
+use anyhow::{Context, anyhow};
+use elastocap_mesh::{Solid, TetMesh, ball, edge_for_vertices};
+use elastocap_springs::continuum::{lattice_kappa, model_surface_stress, paper_kappa};
+use elastocap_springs::measure::measure_moduli;
+use elastocap_springs::solve::{Newton, NewtonOptions};
+use elastocap_springs::spectrum::{
+    Spectrum, SpectrumOptions, SpectrumStep, StateSpectrum, effective_kappa, effective_mu,
+    modes_at, predicted_threshold_gamma, sweep_with_spectrum, zero_crossing,
+};
+use elastocap_springs::sweep::SweepOptions;
+use elastocap_springs::{Conventions, Material, Model, SpringConstant};
+use plotters::prelude::RGBColor;
+use serde_json::json;
+use std::fmt::Write as _;
+
+pub(super) fn scenes() -> Vec<Scene> {
+    vec![Scene {
+        name: "spectrum",
+        figure: "Eq. DispersionSphere (static limit) vs the ball-spring model",
+        about: "lowest non-rigid Hessian eigenvalues of the relaxed ball, labelled by l, against |γ̃_R| along the α_m = 0.4 sweep, beside the l = 2 thresholds of the linear theory with measured μ and κ",
+        run: spectrum,
+    }]
+}
+
+/// Mesh seed, radius and vertex target of the paper's ball (as in the springs scenes).
+const SEED: u64 = 1;
+const RADIUS: f64 = 1.0;
+const VERTICES: usize = 661;
+const QUICK_EDGE: f64 = 0.45;
+const ALPHA_M: f64 = 0.4;
+/// λ_m step of the passive slope (λ_m = 1 and 1 − δ).
+const SLOPE_STEP: f64 = 0.025;
+/// Eigenpairs per state in the sweep, and for the passive analysis (enough for the l = 2
+/// quintet and the l = 3 septet).
+const COUNT: usize = 10;
+const COUNT_PASSIVE: usize = 24;
+
+fn conventions() -> Conventions {
+    Conventions {
+        spring_constant: SpringConstant::RestLengthSquared,
+        ..Default::default()
+    }
+}
+
+fn relax(model: &Model) -> anyhow::Result<Vec<f64>> {
+    let mut x = model.rest_positions().to_vec();
+    let o = NewtonOptions {
+        gradient_tol: 1e-10,
+        fixed: model.gauge_dofs(&x)?,
+        lowest_eigenvalue: false,
+        ..Default::default()
+    };
+    let rep = Newton::new(model, o)?.minimize(model, &mut x)?;
+    if !rep.converged {
+        return Err(anyhow!("passive relaxation did not converge: {rep:?}"));
+    }
+    Ok(x)
+}
+
+/// The spectrum of the ball relaxed at λ_m with bending κ_m, and its surface stress.
+fn passive(mesh: &TetMesh, kappa_m: f64, lambda_m: f64) -> anyhow::Result<(f64, StateSpectrum)> {
+    let mat = Material {
+        kappa_m,
+        ..Material::paper(ALPHA_M)
+    };
+    let model = Model::new(mesh, mat, conventions(), lambda_m)?;
+    let x = relax(&model)?;
+    let opts = SpectrumOptions {
+        count: COUNT_PASSIVE,
+        ..Default::default()
+    };
+    let mut sp = Spectrum::new(&model, opts)?;
+    Ok((
+        model_surface_stress(&model),
+        modes_at(&mut sp, &model, &x, None)?,
+    ))
+}
+
+/// Cluster means of l = 2 (5 modes) and l = 3 (7 modes).
+fn clusters(s: &StateSpectrum) -> (Option<f64>, Option<f64>) {
+    (s.mean_of_l(2, 5), s.mean_of_l(3, 7))
+}
+
+fn modes_json(s: &StateSpectrum) -> serde_json::Value {
+    json!(
+        s.modes
+            .iter()
+            .map(|m| {
+                let h = &m.harmonics;
+                let b = &h.by_l[h.dominant_l as usize];
+                json!({
+                    "eigenvalue": m.eigenvalue, "residual": m.residual, "l": h.dominant_l,
+                    "fraction": h.fraction, "radial": b.radial, "spheroidal": b.spheroidal,
+                    "toroidal": b.toroidal, "unresolved": h.unresolved,
+                    "surface_fraction": m.surface_fraction,
+                })
+            })
+            .collect::<Vec<_>>()
+    )
+}
+
+/// Colour of polar number l.
+fn l_color(l: u32) -> RGBColor {
+    color(l as usize)
+}
+
+fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
+    let edge = if ctx.quick {
+        QUICK_EDGE
+    } else {
+        edge_for_vertices(&Solid::Ball { radius: RADIUS }, VERTICES)?
+    };
+    let mesh = ball(RADIUS, edge, SEED)?;
+    let material = Material::paper(ALPHA_M);
+    ctx.seed(SEED);
+    ctx.param("quick", ctx.quick);
+    ctx.param(
+        "mesh",
+        json!({"generator": "elastocap_mesh::ball(R, edge, SEED)", "edge": edge, "vertices": mesh.vertices.len(), "radius": RADIUS}),
+    );
+    ctx.param(
+        "material",
+        json!({"k_m": material.k_m, "kappa_m": material.kappa_m, "b_m": material.b_m, "alpha_m": ALPHA_M}),
+    );
+    ctx.param(
+        "conventions",
+        "spring_constant = rest_length_squared (k ∝ r₀²), the rest default",
+    );
+
+    // μ of the pinned-boundary calibration.
+    let moduli = measure_moduli(&mesh, material, conventions(), 0.01, 1e-8)?;
+    let mu_pinned = moduli.mu_spheroid;
+
+    // The passive ball's spectrum: κ_eff and μ_eff.
+    let kappa_m = material.kappa_m;
+    let mut passive_json = Vec::new();
+    let mut means = Vec::new();
+    for km in [0.0, kappa_m] {
+        for lm in [1.0, 1.0 - SLOPE_STEP] {
+            let (gamma, s) = passive(&mesh, km, lm)?;
+            let (m2, m3) = clusters(&s);
+            passive_json.push(json!({
+                "kappa_m": km, "lambda_m": lm, "gamma": gamma, "l2_mean": m2, "l3_mean": m3,
+                "l2_lowest": s.lowest_of_l(2), "converged": s.converged, "modes": modes_json(&s),
+            }));
+            means.push((km, lm, gamma, m2, m3));
+        }
+    }
+    let get = |km: f64, lm: f64| {
+        means
+            .iter()
+            .find(|m| m.0 == km && m.1 == lm)
+            .copied()
+            .ok_or_else(|| anyhow!("no passive state at κ_m = {km}, λ_m = {lm}"))
+    };
+    let (p0, p0s, pk, pks) = (
+        get(0.0, 1.0)?,
+        get(0.0, 1.0 - SLOPE_STEP)?,
+        get(kappa_m, 1.0)?,
+        get(kappa_m, 1.0 - SLOPE_STEP)?,
+    );
+    let need = |v: Option<f64>, what: &str| v.ok_or_else(|| anyhow!("no {what} cluster found"));
+    let slope = |a: (f64, f64, f64, Option<f64>, Option<f64>),
+                 b: (f64, f64, f64, Option<f64>, Option<f64>),
+                 l3: bool|
+     -> anyhow::Result<f64> {
+        let (va, vb) = if l3 { (a.4, b.4) } else { (a.3, b.3) };
+        Ok((need(va, "l")? - need(vb, "l")?) / (a.2 - b.2))
+    };
+    let s2_0 = slope(p0, p0s, false)?;
+    let s2_k = slope(pk, pks, false)?;
+    let mu_eff = effective_mu(need(p0.3, "l = 2")?, s2_0, RADIUS)?;
+    let kappa_eff2 = effective_kappa(2, need(pk.3, "l = 2")? - need(p0.3, "l = 2")?, s2_k, RADIUS)?;
+    let kappa_eff3 = match (pk.4, p0.4, slope(pk, pks, true).ok()) {
+        (Some(a), Some(b), Some(s3)) => effective_kappa(3, a - b, s3, RADIUS).ok(),
+        _ => None,
+    };
+    let kappa_lattice = lattice_kappa(kappa_m);
+    let kappa_paper = paper_kappa(kappa_m);
+
+    // The sweep with the spectrum at each accepted state.
+    let step = if ctx.quick { 0.05 } else { 0.025 };
+    let opts = SweepOptions {
+        from: 1.0,
+        to: 0.3,
+        step,
+        min_step: step / 16.0,
+        stop_after_snap: true,
+        ..Default::default()
+    };
+    let mut model = Model::new(&mesh, material, conventions(), 1.0)?;
+    let mut x = model.rest_positions().to_vec();
+    let pb = ctx.progress(opts.grid().len() as u64, "sweep + spectrum");
+    let steps = sweep_with_spectrum(
+        &mut model,
+        &mut x,
+        &opts,
+        SpectrumOptions {
+            count: COUNT,
+            ..Default::default()
+        },
+        None,
+        |_, _| {
+            pb.inc(1);
+            Ok(())
+        },
+    )?;
+    pb.finish_and_clear();
+    let pre: Vec<&SpectrumStep> = steps
+        .iter()
+        .take_while(|s| !s.record.snap_through)
+        .filter(|s| s.spectrum.is_some())
+        .collect();
+    let fold = steps.iter().find_map(|s| s.record.fold);
+    let mut probe = model.clone();
+    let gamma_of = |probe: &mut Model, lm: f64| -> anyhow::Result<f64> {
+        probe.set_lambda_m(lm)?;
+        Ok(model_surface_stress(probe))
+    };
+    let fold_gamma = match fold {
+        Some((a, b)) => Some(gamma_of(&mut probe, 0.5 * (a + b))?),
+        None => None,
+    };
+    let l2_track: Vec<(f64, f64)> = pre
+        .iter()
+        .filter_map(|s| {
+            let sp = s.spectrum.as_ref()?;
+            Some((s.record.gamma_stress, sp.lowest_of_l(2)?))
+        })
+        .collect();
+    let zero = zero_crossing(&l2_track);
+
+    // Predicted thresholds γ_c (dimensional, < 0) and their |γ̃_R| with the pinned μ.
+    let predictions: Vec<(String, f64, f64)> = [
+        ("μ pinned, κ = 0", mu_pinned, 0.0),
+        ("μ pinned, κ = κ_m/(2√3)", mu_pinned, kappa_paper),
+        ("μ pinned, κ = √3κ_m/2", mu_pinned, kappa_lattice),
+        ("μ pinned, κ_eff", mu_pinned, kappa_eff2.max(0.0)),
+        ("μ_eff, κ_eff", mu_eff, kappa_eff2.max(0.0)),
+    ]
+    .into_iter()
+    .map(|(name, mu, k)| -> anyhow::Result<(String, f64, f64)> {
+        Ok((
+            name.to_string(),
+            mu,
+            predicted_threshold_gamma(2, mu, k, RADIUS).context(name)?,
+        ))
+    })
+    .collect::<anyhow::Result<_>>()?;
+    let abs_gr = |g: f64| g.abs() / (mu_pinned * RADIUS);
+
+    // CSV of every mode at every accepted state.
+    let mut csv = String::from(
+        "lambda_m,gamma_stress,abs_gamma_r,branch_state,index,eigenvalue,residual,l,fraction,radial,spheroidal,toroidal,unresolved,surface_fraction\n",
+    );
+    let mut rows_json = Vec::new();
+    for s in &steps {
+        let Some(sp) = &s.spectrum else { continue };
+        let r = &s.record;
+        let state = if r.snap_through {
+            "after_snap"
+        } else {
+            "pre_fold"
+        };
+        for (i, m) in sp.modes.iter().enumerate() {
+            let h = &m.harmonics;
+            let b = &h.by_l[h.dominant_l as usize];
+            writeln!(
+                csv,
+                "{},{},{},{state},{i},{},{},{},{},{},{},{},{},{}",
+                r.lambda_m,
+                r.gamma_stress,
+                abs_gr(r.gamma_stress),
+                m.eigenvalue,
+                m.residual,
+                h.dominant_l,
+                h.fraction,
+                b.radial,
+                b.spheroidal,
+                b.toroidal,
+                h.unresolved,
+                m.surface_fraction
+            )?;
+        }
+        rows_json.push(json!({
+            "lambda_m": r.lambda_m, "gamma_stress": r.gamma_stress, "abs_gamma_r": abs_gr(r.gamma_stress),
+            "snap_through": r.snap_through, "fold": r.fold, "converged": sp.converged,
+            "krylov_basis": sp.basis, "spectrum_seconds": sp.seconds, "l_max": sp.l_max,
+            "lowest_reduced_eigenvalue": r.report.lowest_eigenvalue, "modes": modes_json(sp),
+        }));
+    }
+    let csv_path = ctx.path("", "csv");
+    std::fs::write(&csv_path, csv)?;
+    ctx.wrote(csv_path);
+
+    ctx.data(
+        "moduli",
+        json!({
+            "mu_pinned": mu_pinned, "mu_shear_pinned": moduli.mu_shear, "bulk": moduli.bulk,
+            "mu_eff_l2": mu_eff, "kappa_eff_l2": kappa_eff2, "kappa_eff_l3": kappa_eff3,
+            "kappa_lattice": kappa_lattice, "kappa_paper": kappa_paper,
+            "slope_l2_kappa0": s2_0, "slope_l2_kappa": s2_k,
+            "method": "cluster means of the 5 lowest l = 2 and 7 lowest l = 3 shape modes (radial + spheroidal ≥ toroidal; StateSpectrum::mean_of_l) at λ_m = 1 and 1 − δ (δ = 0.025); slope s = dλ/dγ between them; κ_eff = Δλ(κ_m vs 0) R²/(l(l+1) s); μ_eff = λ₂(κ_m = 0)/(s R 19/20)",
+        }),
+    );
+    ctx.data("passive", passive_json);
+    ctx.data(
+        "threshold",
+        json!({
+            "fold_lambda_m": fold, "fold_gamma": fold_gamma,
+            "fold_abs_gamma_r": fold_gamma.map(abs_gr),
+            "l2_zero_gamma": zero, "l2_zero_abs_gamma_r": zero.map(abs_gr),
+            "l2_zero_method": "the lowest l = 2 eigenvalue of the accepted pre-fold states: the line through its minimum and the state before, extrapolated in γ to zero (zero_crossing)",
+            "predicted": predictions.iter().map(|(n, mu, g)| json!({"which": n, "mu": mu, "gamma_c": g, "abs_gamma_r_pinned_mu": abs_gr(*g)})).collect::<Vec<_>>(),
+            "axis": "|γ̃_R| = |γ|/(μ_pinned R), γ the surface stress of the network (model_surface_stress)",
+        }),
+    );
+    ctx.data("steps", rows_json);
+
+    // The picture: eigenvalue against |γ̃_R| per l, and the predicted thresholds.
+    let mut by_l: std::collections::BTreeMap<u32, Vec<(f64, f64)>> = Default::default();
+    let mut after: Vec<(f64, f64)> = Vec::new();
+    for s in &steps {
+        let Some(sp) = &s.spectrum else { continue };
+        for m in &sp.modes {
+            let p = (abs_gr(s.record.gamma_stress), m.eigenvalue);
+            if s.record.snap_through {
+                after.push(p);
+            } else {
+                by_l.entry(m.harmonics.dominant_l).or_default().push(p);
+            }
+        }
+    }
+    let ymax = by_l.values().flatten().map(|p| p.1).fold(0.0f64, f64::max) * 1.05;
+    let xmax = predictions
+        .iter()
+        .map(|p| abs_gr(p.2))
+        .chain(fold_gamma.map(abs_gr))
+        .fold(0.0f64, f64::max)
+        * 1.08;
+    let mut chart = Chart::new(
+        &format!(
+            "lowest Hessian eigenvalues of the ball ({} vertices{}), α_m = {ALPHA_M}",
+            mesh.vertices.len(),
+            if ctx.quick { ", quick" } else { "" }
+        ),
+        Axis::lin(&format!("|γ̃_R| = |γ|/(μR), μ = {mu_pinned:.2} (pinned)")).range(0.0, xmax),
+        Axis::lin("eigenvalue of the Hessian").range(-0.05 * ymax, ymax),
+    );
+    chart.legend = Legend::Outside;
+    for (l, pts) in &by_l {
+        chart = chart.with(Series::points(
+            &format!("l = {l}"),
+            pts.clone(),
+            l_color(*l),
+        ));
+    }
+    if !after.is_empty() {
+        chart = chart.with(Series::points(
+            "after the snap (any l)",
+            after,
+            plot::color(7),
+        ));
+    }
+    for (i, (name, _, g)) in predictions.iter().enumerate() {
+        let xg = abs_gr(*g);
+        let line = vec![(xg, -0.05 * ymax), (xg, ymax)];
+        chart = chart.with(Series::dashed(
+            &format!("Eq. DispersionSphere l = 2: {name} ({xg:.2})"),
+            line,
+            plot::color(8 + i),
+        ));
+    }
+    if let Some(g) = fold_gamma {
+        let xg = abs_gr(g);
+        chart = chart.with(Series::line(
+            &format!("fold of the sweep ({xg:.2})"),
+            vec![(xg, -0.05 * ymax), (xg, ymax)],
+            RGBColor(0, 0, 0),
+        ));
+    }
+    if let Some(z) = zero {
+        let xg = abs_gr(z);
+        chart = chart.with(Series::points(
+            &format!("l = 2 extrapolated to 0 ({xg:.2})"),
+            vec![(xg, 0.0)],
+            RGBColor(0, 0, 0),
+        ));
+    }
+    plot::save(ctx, "", 1, 1, &[chart])?;
+    Ok(())
+}
