@@ -86,18 +86,26 @@ pub fn caption(scene: &str) -> &'static str {
         }
         "universality" => {
             "Universality, simulated: a cube of the ball's volume against the ball, both meshed \
-             at the paper's edge, swept in λ_m at several α_m to their first snap-through: where \
-             each snaps, how far, and into which shape (rest-angle bending reference)."
+             at the paper's edge, swept in λ_m at several α_m to their first transition: where \
+             each goes, how far, and into which shape (rest-angle bending reference)."
         }
         "cone-sharpening" => {
-            "Feature sharpening, simulated: the authors' pinned truncated cone under increasing \
-             activity, its profile against the slice-by-slice cylinder model with the network's \
-             own μ and surface stress, and the local exponent against the 1/4 of Eq. cusp."
+            "Feature sharpening, simulated: a cone of the authors' proportions, base pinned, under \
+             increasing activity with and without bending: its profile against the slice-by-slice \
+             cylinder model with the network's own μ and surface stress, and Z against R beside \
+             the 1/4 of Eq. cusp."
         }
         "continuum-limit" => {
             "Towards the continuum: the α_m = 0.4 sweep of the ball at several mesh spacings \
-             (three seeds each) with k_m ∝ a², B_m ∝ a⁻³, the transition extrapolated to a → 0 \
+             (three seeds each) with k_m ∝ a³, B_m ∝ a⁻³ (μ fixed), the transition extrapolated to a → 0 \
              beside the continuum theory's l = 2 threshold and critical point at the measured μ."
+        }
+        "spectrum" => {
+            "Beyond the paper: the lowest eigenvalues of the Hessian of the relaxed ball-spring \
+             ball (rigid motions removed) along the α_m = 0.4 sweep, each mode coloured by the \
+             polar number l of its surface displacement, against |γ̃_R|; dashed: where the static \
+             limit of Eq. DispersionSphere puts the l = 2 instability with the measured μ and \
+             several bending moduli κ; solid: the fold of the sweep."
         }
         "figS-mesh" => {
             "Cut-through of the meshed ball used in the simulations (R = 1, a = 0.2): \

@@ -9,6 +9,7 @@ mod dispersion;
 mod mesh;
 mod shape;
 mod special;
+mod spectrum;
 mod springs;
 
 /// One reproducible figure.
@@ -43,7 +44,7 @@ struct Area {
 
 const SPECIAL: &str = "crates/elastocap-special";
 
-fn areas() -> [Area; 6] {
+fn areas() -> [Area; 7] {
     [
         Area {
             scenes: special::scenes,
@@ -72,6 +73,7 @@ fn areas() -> [Area; 6] {
             scenes: springs::scenes,
             inputs: &[
                 SPECIAL,
+                "crates/elastocap-dispersion",
                 "crates/elastocap-mesh",
                 "crates/elastocap-shape",
                 "crates/elastocap-springs",
@@ -82,10 +84,22 @@ fn areas() -> [Area; 6] {
             scenes: bodies::scenes,
             inputs: &[
                 SPECIAL,
+                "crates/elastocap-dispersion",
                 "crates/elastocap-mesh",
                 "crates/elastocap-shape",
                 "crates/elastocap-springs",
                 "xtask/src/scenes/bodies",
+            ],
+        },
+        Area {
+            scenes: spectrum::scenes,
+            inputs: &[
+                SPECIAL,
+                "crates/elastocap-dispersion",
+                "crates/elastocap-mesh",
+                "crates/elastocap-shape",
+                "crates/elastocap-springs",
+                "xtask/src/scenes/spectrum.rs",
             ],
         },
         Area {
