@@ -14,21 +14,33 @@ mod springs;
 /// A function computing one regression quantity; `Err` carries why it could not.
 pub type CheckFn = fn() -> Result<f64, String>;
 
-/// Every check the code knows, by id. Each area owns one module.
+/// Every check the code knows, by id. Each area owns one module. An id defined twice keeps its
+/// first definition; [`duplicate_ids`] lists such ids (a test requires it to be empty).
 pub fn checks() -> BTreeMap<&'static str, CheckFn> {
     let mut all = BTreeMap::new();
-    for (id, f) in special::checks()
+    for (id, f) in all_checks() {
+        all.entry(id).or_insert(f);
+    }
+    all
+}
+
+/// The ids that more than one area's module defines (none, as a test checks).
+pub fn duplicate_ids() -> Vec<&'static str> {
+    let mut seen = std::collections::BTreeSet::new();
+    all_checks()
+        .into_iter()
+        .filter_map(|(id, _)| (!seen.insert(id)).then_some(id))
+        .collect()
+}
+
+fn all_checks() -> Vec<(&'static str, CheckFn)> {
+    special::checks()
         .into_iter()
         .chain(dispersion::checks())
         .chain(shape::checks())
         .chain(mesh::checks())
         .chain(springs::checks())
-    {
-        if all.insert(id, f).is_some() {
-            panic!("regression id {id} is defined twice");
-        }
-    }
-    all
+        .collect()
 }
 
 /// One entry of `tests/data/regression.json`.

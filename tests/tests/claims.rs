@@ -1,5 +1,6 @@
 //! The claims table: every entry of `tests/data/claims.json` is valid, and the committed
 //! `docs/results.md` is what `cargo xtask claims` renders from it and the regression file.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use elastocap_tests::{claims, regression};
 

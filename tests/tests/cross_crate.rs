@@ -1,5 +1,6 @@
 //! Cross-crate scenarios: places where two crates describe the same physics from different ends,
 //! so each checks the other.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use elastocap_dispersion::sphere;
 use elastocap_shape::{MooneyRivlinEllipsoid, ellipsoid_area};

@@ -2,6 +2,7 @@
 //! Model", Eqs. lambdamtogamma, kappamtokappa, DimensionalAnalysis), checked by direct summation
 //! over spring lattices. These land ahead of the spring-mesh simulator so that
 //! `docs/paper-corrections.md` rests on a test.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use std::f64::consts::PI;
 

@@ -1,5 +1,6 @@
 //! Checks behind claims of the paper that no crate test decides (docs/results.md, entries in
 //! docs/paper-corrections.md, "Planar half-space").
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use elastocap_dispersion::planar::{self, Params};
 

@@ -1,4 +1,5 @@
 //! The regression suite as a test: the same checker as `cargo xtask regress`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 #[test]
 fn every_regression_value_is_reproduced() {
@@ -10,5 +11,13 @@ fn every_regression_value_is_reproduced() {
         failed.len(),
         outcomes.len(),
         failed
+    );
+}
+
+#[test]
+fn no_regression_id_is_defined_twice() {
+    assert_eq!(
+        elastocap_tests::regression::duplicate_ids(),
+        Vec::<&str>::new()
     );
 }

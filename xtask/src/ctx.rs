@@ -82,13 +82,12 @@ impl Ctx {
             return ProgressBar::hidden();
         }
         let pb = ProgressBar::new(len);
-        pb.set_style(
-            ProgressStyle::with_template(
-                "  {prefix:>12} {msg:<24} [{bar:30}] {pos}/{len} {elapsed}/{eta}",
-            )
-            .expect("static template")
-            .progress_chars("=> "),
-        );
+        // The template is a constant; were it ever rejected the bar keeps indicatif's default style.
+        if let Ok(style) = ProgressStyle::with_template(
+            "  {prefix:>12} {msg:<24} [{bar:30}] {pos}/{len} {elapsed}/{eta}",
+        ) {
+            pb.set_style(style.progress_chars("=> "));
+        }
         pb.set_prefix(self.name);
         pb.set_message(what.to_string());
         pb

@@ -4,6 +4,7 @@
 //! Chromium (every image loads, no error event, a screenshot). Without Chromium the browser part
 //! is skipped with a loud message, unless ELASTOCAP_REQUIRE_BROWSER=1 (set by `.ci/run`), where
 //! it fails.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use std::path::{Path, PathBuf};
 use xtask::reproduce::{Opts, Outcome, run, run_selected};

@@ -4,6 +4,7 @@
 //! Prints one JSON object per line (the fields of the xtask bench `Row`); run by
 //! `cargo xtask bench special` as
 //! `cargo run --release -p elastocap-special --example vs_amos -- [--quick]`.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 
 use elastocap_special::{Complex64, spherical_jn};
 use std::hint::black_box;

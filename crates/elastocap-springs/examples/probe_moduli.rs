@@ -1,5 +1,6 @@
 //! Diagnostic probe: μ and K of the meshed ball at the paper's parameters.
 //! `cargo run --release -p elastocap-springs --example probe_moduli -- [vertices] [convention]`
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use elastocap_springs::measure::measure_moduli;
 use elastocap_springs::{Conventions, Material, SpringConstant};

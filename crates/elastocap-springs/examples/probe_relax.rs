@@ -1,6 +1,7 @@
 //! Diagnostic probe: one relaxation just past the snap-through, with a large iteration budget,
 //! to see how Newton behaves on the new branch.
 //! `cargo run --release -p elastocap-springs --example probe_relax`
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::sweep::{SweepOptions, sweep};

@@ -1,5 +1,6 @@
 //! Diagnostic probe: one continuation at the paper's parameters, printed step by step.
 //! `cargo run --release -p elastocap-springs --example probe_sweep -- [alpha_m] [vertices] [convention]`
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use elastocap_springs::sweep::{SweepOptions, sweep};
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};

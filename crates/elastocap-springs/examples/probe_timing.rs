@@ -1,5 +1,6 @@
 //! Diagnostic probe: cost of one energy, gradient, Hessian and Newton relaxation on the paper's
 //! ball. `cargo run --release -p elastocap-springs --example probe_timing -- [vertices]`
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::{Conventions, Material, Model, Objective, SpringConstant};

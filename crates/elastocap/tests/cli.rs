@@ -1,4 +1,5 @@
 //! Runs the real `elastocap` binary and checks what it prints against the libraries.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use std::path::PathBuf;
 use std::process::Command;

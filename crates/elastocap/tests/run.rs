@@ -1,5 +1,6 @@
 //! `elastocap run`: the real binary on small scenes (ball edge 0.5–0.6, 2–3 λ_m steps, well
 //! under a second each), its outputs read back, and bad scenes rejected with the field named.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

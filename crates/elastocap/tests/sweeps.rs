@@ -4,6 +4,7 @@
 //!
 //! Size: one integration binary on purpose — the tests share the scratch folders, the child
 //! process helpers and the comparison of run folders, and each test starts the real program.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};

@@ -1,5 +1,6 @@
 //! Integration tests of elastocap-springs: the model's derivatives and symmetries, the solver on
 //! the real model, the continuation and the stiff and extreme cases.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 mod determinism;
 mod model;
