@@ -143,7 +143,38 @@ impl GridFile {
             ))
             .into());
         }
+        g.check()
+            .map_err(|why| Refused(format!("{} is corrupt: {why}", path.display())))?;
         Ok(Some(g))
+    }
+
+    /// What [`GridFile::load`] requires beyond the types: a shard `I/N` with 0 ≤ I < N, and
+    /// run folders that are distinct plain names inside the grid folder (no separators, `.`
+    /// or `..`; the empty name only for a grid of one run, which is the folder itself), so
+    /// that `merge` never reads or replaces anything outside the folders it is given.
+    pub fn check(&self) -> Result<(), String> {
+        if let Some(s) = self.shard
+            && (s.count == 0 || s.index >= s.count)
+        {
+            return Err(format!("shard {}/{}: needs 0 ≤ I < N", s.index, s.count));
+        }
+        let mut seen = std::collections::BTreeSet::new();
+        for f in &self.folders {
+            let plain = !f.is_empty()
+                && f != "."
+                && f != ".."
+                && !f.contains(['/', '\\', '\0'])
+                && !atomic::is_tmp(f);
+            if !(plain || (f.is_empty() && self.folders.len() == 1)) {
+                return Err(format!(
+                    "run folder {f:?}: a run folder is a plain name inside the grid folder"
+                ));
+            }
+            if !seen.insert(f.as_str()) {
+                return Err(format!("run folder {f:?} is listed twice"));
+            }
+        }
+        Ok(())
     }
 
     /// Writes `DIR/grid.json` atomically.
@@ -207,7 +238,8 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
                 SceneError::field(path, format!("a list of single values, not of {v}")).into(),
             );
         }
-        let mut seen: Vec<String> = Vec::new();
+        // A set, not a scan of the values seen: a list of 10⁵ values is checked in milliseconds.
+        let mut seen = std::collections::BTreeSet::new();
         for v in list.iter() {
             let s = show(v);
             if seen.contains(&s) {
@@ -217,7 +249,7 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
                 )
                 .into());
             }
-            seen.push(s);
+            seen.insert(s);
         }
         let values = list.clone();
         *slot = values[0].clone();
@@ -237,13 +269,21 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
             *slot = Value::Array(a.values.clone());
         }
     }
-    let total: usize = axes.iter().map(|a| a.values.len()).product();
-    if total > MAX_RUNS {
-        return Err(SceneError::file(format!(
-            "the lists expand to {total} runs; at most {MAX_RUNS} in one grid"
-        ))
-        .into());
-    }
+    // Counted in u128 (eight lists of 300 values overflow a usize), checked before any run is
+    // built.
+    let total = axes
+        .iter()
+        .map(|a| a.values.len() as u128)
+        .product::<u128>();
+    let total = match usize::try_from(total) {
+        Ok(n) if n <= MAX_RUNS => n,
+        _ => {
+            return Err(SceneError::file(format!(
+                "the lists expand to {total} runs; at most {MAX_RUNS} in one grid"
+            ))
+            .into());
+        }
+    };
     let mut runs = Vec::with_capacity(total);
     for index in 0..total {
         let mut rest = index;

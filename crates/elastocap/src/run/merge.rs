@@ -144,6 +144,19 @@ impl Run for MergeArgs {
             let (d, _) = &shards[owner[i].unwrap_or(0)];
             let rdir = d.join(&first.folders[i]);
             let st = RunStatus::read(&rdir);
+            // A finished run's series.json holds every committed step; fewer (missing,
+            // truncated, corrupt) would be merged as a run with no steps.
+            let committed = state::load(&rdir).ok().flatten().map_or(0, |s| s.next);
+            if st.finished && st.steps != committed {
+                return Err(Refused(format!(
+                    "run {i} ({}) in {}: series.json is missing or corrupt ({} of {committed} \
+                     steps readable)",
+                    first.folders[i],
+                    d.display(),
+                    st.steps
+                ))
+                .into());
+            }
             if !st.finished {
                 return Err(Refused(format!(
                     "gap: run {i} ({}) in {} has not finished ({} steps written); resume it with \
@@ -203,18 +216,41 @@ impl Run for MergeArgs {
             let mut cells = vec![i.to_string(), first.folders[*i].clone()];
             let (d, _) = &shards[owner[*i].unwrap_or(0)];
             let text = std::fs::read_to_string(d.join("runs.csv")).unwrap_or_default();
+            // A complete row (newline-terminated, every column) whose parameters spell the
+            // run's folder name: a truncated or altered runs.csv is refused, not copied.
+            let columns = header.trim_end().split(',').count();
             let row = text
-                .lines()
+                .split_inclusive('\n')
                 .skip(1)
+                .filter_map(|l| l.strip_suffix('\n'))
                 .find(|l| l.split(',').next() == Some(&i.to_string()))
+                .filter(|l| l.split(',').count() == columns)
                 .ok_or_else(|| {
-                    Refused(format!("{}: runs.csv has no row for run {i}", d.display()))
+                    Refused(format!(
+                        "{}: runs.csv has no complete row for run {i}",
+                        d.display()
+                    ))
                 })?;
             let params: Vec<&str> = row
                 .split(',')
                 .skip(2)
                 .take(merged.parameters.len())
                 .collect();
+            let spelled = merged
+                .parameters
+                .iter()
+                .zip(&params)
+                .map(|(p, v)| format!("{}={v}", p.rsplit('.').next().unwrap_or(p)))
+                .collect::<Vec<_>>()
+                .join("_");
+            if spelled != first.folders[*i] {
+                return Err(Refused(format!(
+                    "{}: runs.csv's row for run {i} names {spelled:?}, its folder is {:?}",
+                    d.display(),
+                    first.folders[*i]
+                ))
+                .into());
+            }
             cells.extend(params.iter().map(|s| s.to_string()));
             cells.extend([
                 st.finished.to_string(),

@@ -284,6 +284,7 @@ impl Writer<'_> {
         self.state.x_hash = Some(atomic::fnv1a_hex(&bytes));
         self.state.next = rec.index + 1;
         self.state.sub_step = Some(rec.next_sub_step);
+        self.state.series_hash = Some(state::series_hash(&self.csv));
         self.write_state()?;
         if let Some(old) = old {
             let _ = std::fs::remove_file(state::dir(&self.dir).join(old));
@@ -507,6 +508,17 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
                 x = saved;
             }
             (csv, steps) = read_back(dir, st.next)?;
+            if let Some(h) = &st.series_hash
+                && &state::series_hash(&csv) != h
+            {
+                return Err(state::Refused(format!(
+                    "cannot resume in {}: series.csv is corrupt: its first {} rows are not the \
+                     ones the run wrote (checksum in state/run.json)",
+                    dir.display(),
+                    st.next
+                ))
+                .into());
+            }
             clean(dir, Some(st.next), st.x.as_deref())?;
             st.next
         }
@@ -554,6 +566,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
             x: resumed.as_ref().and_then(|s| s.x.clone()),
             x_hash: resumed.as_ref().and_then(|s| s.x_hash.clone()),
             sub_step: resumed.as_ref().and_then(|s| s.sub_step),
+            series_hash: resumed.as_ref().and_then(|s| s.series_hash.clone()),
             finished: false,
         },
         bar: &spec.bar,
@@ -561,6 +574,10 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
     };
     let mut sweep_time = std::time::Duration::ZERO;
     if already_finished {
+        // The rows as read back: a series.csv with bytes after its last row is written clean.
+        if std::fs::read(dir.join("series.csv")).ok().as_deref() != Some(w.csv.as_bytes()) {
+            atomic::write(&dir.join("series.csv"), w.csv.as_bytes())?;
+        }
         overhead += t_resume.elapsed();
     } else {
         // A fresh run starts its files; a resumed one drops a step written but not committed.

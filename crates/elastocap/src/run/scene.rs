@@ -410,8 +410,12 @@ impl Scene {
         let scene: Scene = serde_path_to_error::deserialize(&mut de).map_err(|e| {
             let path = e.path().to_string();
             let inner = e.into_inner();
-            if path == "." || inner.is_syntax() || inner.is_eof() {
+            if path == "." {
                 SceneError::file(format!("not a valid JSON scene: {inner}"))
+            } else if inner.is_syntax() || inner.is_eof() {
+                // The text is valid JSON (parsed above): serde_json says "expected value" for a
+                // number or a boolean where a name (an enum) is expected. Name the key.
+                SceneError::field(path, format!("a value of the wrong type ({inner})"))
             } else {
                 SceneError::field(path, inner.to_string())
             }

@@ -50,8 +50,31 @@ pub struct RunState {
     /// resumed sweep starts with (`None` before the first step).
     #[serde(default)]
     pub sub_step: Option<f64>,
+    /// [`series_hash`] of `series.csv` as committed with step `next − 1` (absent in states
+    /// written before it was kept): a resume refuses rows changed since.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub series_hash: Option<String>,
     /// The sweep ended and the final outputs are written.
     pub finished: bool,
+}
+
+/// [`atomic::fnv1a_hex`] of `series.csv` without its `seconds` column (the one column that
+/// differs between two runs of a scene, so that `run.json` stays the same bit for bit).
+pub fn series_hash(csv: &str) -> String {
+    let col = csv
+        .lines()
+        .next()
+        .and_then(|h| h.split(',').position(|c| c == "seconds"));
+    let mut kept = String::with_capacity(csv.len());
+    for line in csv.split_inclusive('\n') {
+        for (i, cell) in line.split(',').enumerate() {
+            if Some(i) != col {
+                kept.push_str(cell);
+                kept.push(',');
+            }
+        }
+    }
+    atomic::fnv1a_hex(kept.as_bytes())
 }
 
 /// `DIR/state`.
@@ -124,13 +147,17 @@ pub fn load(run_dir: &Path) -> anyhow::Result<Option<RunState>> {
             st.version
         )));
     }
-    if st.next > st.grid_points || st.x.is_some() != (st.next > 0) {
+    // The state file is the one this program writes after step next − 1 (never a path that
+    // leads out of state/), with its checksum.
+    let expected = st.next.checked_sub(1).map(x_name);
+    if st.next > st.grid_points || st.x != expected || st.x_hash.is_some() != st.x.is_some() {
         return Err(refuse(format!(
-            "{} is corrupt: {} of {} steps finished, state file {:?}",
+            "{} is corrupt: {} of {} steps finished, state file {:?} (expected {:?})",
             path.display(),
             st.next,
             st.grid_points,
-            st.x
+            st.x,
+            expected
         )));
     }
     Ok(Some(st))
@@ -145,14 +172,23 @@ pub fn load_x(run_dir: &Path, st: &RunState) -> anyhow::Result<Option<Vec<f64>>>
     let refuse = |why: String| -> anyhow::Error {
         Refused(format!("cannot resume in {}: {why}", run_dir.display())).into()
     };
-    let bytes =
-        std::fs::read(&path).map_err(|e| refuse(format!("{} unreadable: {e}", path.display())))?;
-    if bytes.len() != 8 * st.dofs {
+    // The size is checked before the file is read (a state file is never read whole unless it
+    // holds exactly the unknowns run.json names).
+    let unreadable = |e: std::io::Error| refuse(format!("{} unreadable: {e}", path.display()));
+    let len = std::fs::metadata(&path).map_err(unreadable)?.len();
+    let expected = (st.dofs as u64).checked_mul(8);
+    if Some(len) != expected {
         return Err(refuse(format!(
-            "{} is corrupt: {} bytes, expected {} (8 per unknown)",
+            "{} is corrupt: {len} bytes, expected 8 per unknown ({} unknowns)",
             path.display(),
-            bytes.len(),
-            8 * st.dofs
+            st.dofs
+        )));
+    }
+    let bytes = std::fs::read(&path).map_err(unreadable)?;
+    if Some(bytes.len() as u64) != expected {
+        return Err(refuse(format!(
+            "{} changed while it was read",
+            path.display()
         )));
     }
     if &atomic::fnv1a_hex(&bytes) != hash {
