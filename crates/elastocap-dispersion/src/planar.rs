@@ -392,6 +392,10 @@ pub fn residual(tension: Tension, kappa_gamma: f64, q_gamma: f64, omega2: f64) -
         -kappa_gamma * q.powi(5),
     ];
     let scale = terms.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+    if scale == 0.0 {
+        // Every term underflowed (q̃ near the smallest subnormal): the equation holds exactly.
+        return 0.0;
+    }
     terms.iter().sum::<f64>().abs() / scale
 }
 

@@ -4,6 +4,7 @@
 mod cylinder;
 mod derivatives;
 mod energy;
+mod extreme;
 mod minima;
 mod phase;
 mod plugin;

@@ -7,6 +7,7 @@
 mod batch;
 mod bessel;
 mod ellipsoid;
+mod extreme;
 mod harmonics;
 mod hyp;
 mod identities;
