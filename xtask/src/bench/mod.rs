@@ -6,6 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 mod dispersion;
+mod memory;
 mod mesh;
 /// Markdown and plot output.
 pub mod report;
@@ -66,6 +67,7 @@ pub fn areas() -> Vec<(&'static str, AreaFn)> {
         ("mesh", mesh::run),
         ("springs", springs::run),
         ("sweeps", sweeps::run),
+        ("memory", memory::run),
     ]
 }
 

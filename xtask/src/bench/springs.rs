@@ -95,7 +95,7 @@ fn conventions() -> Conventions {
 
 /// The mesh at nominal edge `a`; 0.2 stands for the paper's mesh (661-vertex target). Returns
 /// the edge actually used.
-fn mesh_at(a: f64) -> anyhow::Result<(f64, TetMesh)> {
+pub(super) fn mesh_at(a: f64) -> anyhow::Result<(f64, TetMesh)> {
     let edge = if a == 0.2 {
         edge_for_vertices(&Solid::Ball { radius: 1.0 }, PAPER_VERTICES)?
     } else {
@@ -104,7 +104,7 @@ fn mesh_at(a: f64) -> anyhow::Result<(f64, TetMesh)> {
     Ok((edge, ball(1.0, edge, SEED)?))
 }
 
-fn model(mesh: &TetMesh) -> anyhow::Result<Model> {
+pub(super) fn model(mesh: &TetMesh) -> anyhow::Result<Model> {
     Ok(Model::new(mesh, material(), conventions(), 1.0)?)
 }
 
@@ -168,7 +168,7 @@ fn fmt_axes(f: &EllipsoidFit) -> String {
 }
 
 /// `/proc/self/status` entry in kB (VmHWM, VmRSS).
-fn vm_kib(key: &str) -> Option<u64> {
+pub(super) fn vm_kib(key: &str) -> Option<u64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
     s.lines()
         .find(|l| l.starts_with(key))?
@@ -190,12 +190,12 @@ fn meminfo_kib(key: &str) -> Option<u64> {
 }
 
 /// Resets VmHWM to the current RSS (`echo 5 > /proc/self/clear_refs`, Linux ≥ 4.0).
-fn reset_peak() -> bool {
+pub(super) fn reset_peak() -> bool {
     std::fs::write("/proc/self/clear_refs", "5").is_ok()
 }
 
 /// The 1-minute load average (the machine is shared: timings inflate with it).
-fn load() -> String {
+pub(super) fn load() -> String {
     std::fs::read_to_string("/proc/loadavg")
         .ok()
         .and_then(|s| s.split_whitespace().next().map(str::to_string))
