@@ -32,6 +32,25 @@ pub fn network_surface_stress(k: f64, rest_length: f64, lambda: f64) -> f64 {
     3f64.sqrt() * k * (1.0 - lambda.powi(-3)) / (rest_length * rest_length)
 }
 
+/// Area modulus K_s = A d²E/dA² of the same network (triangular, neo-Hookean springs of
+/// constant k and rest length ℓ held at extension λ) under isotropic dilation:
+/// 3√3 k/(2λ³ℓ²); at λ = 1 the harmonic network's √3k_h/2 with k_h = 3k/ℓ².
+///
+/// ```
+/// use elastocap_springs::continuum::network_area_modulus;
+/// let k_h = 3.0 * 0.013 / 0.04; // E''(ℓ) of a spring of rest length 0.2
+/// assert!((network_area_modulus(0.013, 0.2, 1.0) - 3f64.sqrt() / 2.0 * k_h).abs() < 1e-14);
+/// ```
+pub fn network_area_modulus(k: f64, rest_length: f64, lambda: f64) -> f64 {
+    1.5 * 3f64.sqrt() * k / (lambda.powi(3) * rest_length * rest_length)
+}
+
+/// κ_G of a regular triangular lattice's dihedral energy: −2κ_m/√3, so that the sphere's total
+/// 4π(2κ + κ_G) is Boal's 4πκ_m/√3 (`docs/paper-corrections.md`).
+pub fn lattice_kappa_gaussian(kappa_m: f64) -> f64 {
+    -2.0 * kappa_m / 3f64.sqrt()
+}
+
 /// The surface stress γ of the model's own surface network at its activity, for the typical
 /// surface spring (undeformed length ā, the mean edge): the pre-stressed springs have rest
 /// length ā/λ_m and the constant the conventions give them; under the area-tension model it is

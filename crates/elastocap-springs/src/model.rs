@@ -744,6 +744,44 @@ impl Model {
         Ok(cell)
     }
 
+    /// Every spring's constant (bulk springs, then surface springs at the current λ_m).
+    pub(crate) fn spring_constants(&self) -> Vec<f64> {
+        self.bulk.iter().chain(&self.surface).map(|s| s.k).collect()
+    }
+
+    /// Σ k over the bulk springs and over the surface springs (at the current λ_m).
+    pub(crate) fn spring_constant_sums(&self) -> (f64, f64) {
+        (
+            self.bulk.iter().map(|s| s.k).sum(),
+            self.surface.iter().map(|s| s.k).sum(),
+        )
+    }
+
+    /// The surface terms' sums under a uniform dilation x → s·x about any point, at s = 1:
+    /// [E, Σ r ∂E/∂r, Σ r² ∂²E/∂r²] over the surface springs and (area-tension model) the
+    /// area-tension bonds, r each bond's length at positions x. With A the surface area these
+    /// give the surface stress dE/dA = Σ r E′/(2A) and the area modulus A d²E/dA² =
+    /// (Σ r²E″ − Σ r E′)/(4A) ([`crate::measure::surface_stress`]).
+    pub(crate) fn surface_dilation_sums(&self, x: &[f64]) -> Result<[f64; 3], Error> {
+        self.check_len(x)?;
+        let mut out = [0.0; 3];
+        for s in &self.surface {
+            let d = sub(gather(x, [s.j])[0], gather(x, [s.i])[0]);
+            let l = norm(d) / s.r0;
+            let (e, d1, d2) = crate::terms::spring::profile(s.alpha, l);
+            out[0] += s.k * e;
+            out[1] += s.k * l * d1;
+            out[2] += s.k * l * l * d2;
+        }
+        for b in &self.tension {
+            let e = b.energy(self.gamma, gather(x, [b.i])[0], gather(x, [b.j])[0]);
+            out[0] += e;
+            out[1] += 2.0 * e;
+            out[2] += 2.0 * e;
+        }
+        Ok(out)
+    }
+
     /// Six dofs whose fixing removes the rigid motions exactly (the energy is invariant under
     /// them): all of the vertex nearest the centroid, the y and z of the vertex farthest along
     /// +x from it, and the z of the vertex farthest along +y. Any configuration can be moved

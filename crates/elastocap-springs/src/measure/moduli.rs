@@ -1,6 +1,7 @@
-//! Continuum moduli of the meshed ball, measured on the mesh itself: homogeneous deformations of
+//! μ and the effective bulk modulus B of the meshed ball from small homogeneous deformations of
 //! the boundary with the interior relaxed (non-affine relaxation included), the energy compared
-//! with the continuum energy of the same deformation.
+//! with the continuum energy of the same deformation; over several meshes (seeds), with their
+//! spread.
 //!
 //! - μ from a volume-preserving spheroidal stretch diag(λ, λ^{-1/2}, λ^{-1/2}) of the boundary
 //!   (the authors' calibration, most likely the paper's "independent measurement of μ for the
@@ -10,12 +11,16 @@
 //!
 //! The boundary vertices are pinned at the affine positions (not sliding on the deformed
 //! surface), the model is the passive one (λ_m = 1) without bending (κ_m = 0): bulk and surface
-//! springs at rest and the volume penalty.
+//! springs at rest and the volume penalty. Eq. DimensionalAnalysis estimates μ ~ k_m/a³ and
+//! B ~ B_m a³ ([`crate::continuum::dimensional_mu`], [`crate::continuum::dimensional_bulk`]);
+//! [`affine_bulk_modulus`] is the lattice sum the dilation reduces to without relaxation.
 
 use crate::model::{Conventions, Material, Model};
 use crate::solve::{Newton, NewtonOptions};
 use crate::{Error, Objective};
 use elastocap_mesh::TetMesh;
+
+use super::Spread;
 
 /// One measurement.
 #[derive(Clone, Debug, PartialEq)]
@@ -147,4 +152,125 @@ pub fn measure_moduli(
         bulk,
         runs,
     })
+}
+
+/// μ and B over several meshes of the same body (e.g. mesh seeds): each measured by
+/// [`measure_moduli`], with mean, standard deviation and the per-mesh values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeedModuli {
+    /// μ from the spheroidal stretch.
+    pub mu_spheroid: Spread,
+    /// μ from simple shear.
+    pub mu_shear: Spread,
+    /// Effective bulk modulus (dilation, interior relaxed).
+    pub bulk: Spread,
+    /// The affine lattice sum of the bulk modulus ([`affine_bulk_modulus`]) per mesh.
+    pub bulk_affine: Spread,
+    /// Each mesh's measurement, in the order given.
+    pub per_mesh: Vec<Moduli>,
+}
+
+impl SeedModuli {
+    /// Whether every relaxation of every mesh converged.
+    pub fn converged(&self) -> bool {
+        self.per_mesh
+            .iter()
+            .all(|m| m.runs.iter().all(|r| r.converged))
+    }
+}
+
+/// [`measure_moduli`] on each mesh of `meshes` (one or more; the spread needs two), compared
+/// with Eq. DimensionalAnalysis (μ ~ k_m/a³, B ~ B_m a³) by the caller.
+///
+/// Errors: no mesh ([`Error::InvalidInput`]); anything [`measure_moduli`] rejects.
+pub fn measure_moduli_over_meshes(
+    meshes: &[TetMesh],
+    material: Material,
+    conventions: Conventions,
+    strain: f64,
+    gradient_tol: f64,
+) -> Result<SeedModuli, Error> {
+    if meshes.is_empty() {
+        return Err(Error::InvalidInput {
+            what: "no mesh to measure (give at least one; the error bars need two)".into(),
+        });
+    }
+    let mut per_mesh = Vec::with_capacity(meshes.len());
+    let mut affine = Vec::with_capacity(meshes.len());
+    for mesh in meshes {
+        per_mesh.push(measure_moduli(
+            mesh,
+            material,
+            conventions,
+            strain,
+            gradient_tol,
+        )?);
+        affine.push(affine_bulk_modulus(mesh, material, conventions)?);
+    }
+    collect(per_mesh, affine)
+}
+
+/// [`measure_moduli_over_meshes`] on the meshes `build(seed)` makes for each seed (e.g.
+/// `|s| elastocap_mesh::ball(1.0, 0.3, s)`), one mesh in memory at a time.
+///
+/// Errors: no seed or a seed listed twice ([`Error::InvalidInput`]); the builder's mesh error;
+/// anything [`measure_moduli`] rejects.
+pub fn measure_moduli_over_seeds(
+    seeds: &[u64],
+    mut build: impl FnMut(u64) -> Result<TetMesh, elastocap_mesh::Error>,
+    material: Material,
+    conventions: Conventions,
+    strain: f64,
+    gradient_tol: f64,
+) -> Result<SeedModuli, Error> {
+    super::check_seeds(seeds)?;
+    let mut per_mesh = Vec::with_capacity(seeds.len());
+    let mut affine = Vec::with_capacity(seeds.len());
+    for &seed in seeds {
+        let mesh = build(seed)?;
+        per_mesh.push(measure_moduli(
+            &mesh,
+            material,
+            conventions,
+            strain,
+            gradient_tol,
+        )?);
+        affine.push(affine_bulk_modulus(&mesh, material, conventions)?);
+    }
+    collect(per_mesh, affine)
+}
+
+fn collect(per_mesh: Vec<Moduli>, affine: Vec<f64>) -> Result<SeedModuli, Error> {
+    let pick = |f: fn(&Moduli) -> f64| Spread::new(per_mesh.iter().map(f).collect());
+    Ok(SeedModuli {
+        mu_spheroid: pick(|m| m.mu_spheroid)?,
+        mu_shear: pick(|m| m.mu_shear)?,
+        bulk: pick(|m| m.bulk)?,
+        bulk_affine: Spread::new(affine)?,
+        per_mesh,
+    })
+}
+
+/// The bulk modulus of the affine dilation in the small-strain limit, the lattice sum
+/// (2B_m Σ_t V_t² + Σ_springs k/3)/V: every cell's penalty B_m(δV_t)² with δV_t = δ·V_t and
+/// every spring's k(3/2)ε² with δ = 3ε, at λ_m = 1 without bending. The relaxed measurement of
+/// [`measure_moduli`] can only lie below it; Eq. DimensionalAnalysis's B ~ B_m a³ is its
+/// order of magnitude (a regular tetrahedron has V_t = a³/(6√2), so 2B_m⟨V_t⟩ ≈ 0.24 B_m a³).
+///
+/// Errors: what [`Model::new`] rejects.
+pub fn affine_bulk_modulus(
+    mesh: &TetMesh,
+    material: Material,
+    conventions: Conventions,
+) -> Result<f64, Error> {
+    let passive = Material {
+        kappa_m: 0.0,
+        ..material
+    };
+    let model = Model::new(mesh, passive, conventions, 1.0)?;
+    let vols = model.cell_volumes(model.rest_positions())?;
+    let volume: f64 = vols.iter().sum();
+    let penalty = 2.0 * passive.b_m * vols.iter().map(|v| v * v).sum::<f64>();
+    let springs = model.spring_constants().iter().sum::<f64>() / 3.0;
+    Ok((penalty + springs) / volume)
 }
