@@ -1,12 +1,16 @@
 //! Regression checks of the spring-mesh model (`springs.*`): the paper's estimate of κ̃_R, the
 //! measured μ of the meshed ball and the κ̃_R fitted to the α_m = 0.4 sweep by the critical
-//! point (Methods, "Numerical Methods").
+//! point (Methods, "Numerical Methods"); the moduli measured on the paper's mesh
+//! (`elastocap_springs::measure`): B, γ(λ_m = 0.45), κ, κ_G and α̃ at α_m = 0.4.
 
 use super::CheckFn;
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use elastocap_springs::continuum::{dimensional_mu, paper_gamma, paper_kappa};
 use elastocap_springs::kappa_fit::kappa_r_from_fold;
-use elastocap_springs::measure::measure_moduli;
+use elastocap_springs::measure::{
+    BendingOptions, SurfacePatch, measure_bending, measure_moduli, measure_nonlinearity,
+    surface_stress,
+};
 use elastocap_springs::sweep::{SweepOptions, sweep};
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};
 
@@ -32,6 +36,19 @@ fn paper_ball() -> Result<elastocap_mesh::TetMesh, String> {
     let edge =
         edge_for_vertices(&Solid::Ball { radius: 1.0 }, VERTICES).map_err(|e| e.to_string())?;
     ball(1.0, edge, SEED).map_err(|e| e.to_string())
+}
+
+/// λ_m of the `springs.gamma_measured` regression.
+pub const GAMMA_LAMBDA_M: f64 = 0.45;
+/// Spheroidal stretches of the `springs.alpha_measured` fit.
+pub const STRETCHES: [f64; 8] = [0.7, 0.8, 0.9, 0.95, 1.05, 1.15, 1.3, 1.5];
+
+/// κ and κ_G of the paper's mesh: its six hemispherical surface caps on cylinders and spheres of
+/// radii 1–6 (six axes).
+fn bending() -> Result<elastocap_springs::measure::Bending, String> {
+    let caps = SurfacePatch::ball_caps(&paper_ball()?, std::f64::consts::FRAC_PI_2)
+        .map_err(|e| e.to_string())?;
+    measure_bending(&caps, 2.5, &BendingOptions::default()).map_err(|e| e.to_string())
 }
 
 /// λ_m at the first snap-through of the α_m = 0.4 sweep (midpoint of the bracket).
@@ -85,6 +102,50 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
                 return Err("a calibration relaxation did not converge".into());
             }
             Ok(m.mu_spheroid)
+        }),
+        ("springs.bulk_measured", || {
+            let m = measure_moduli(
+                &paper_ball()?,
+                Material::paper(0.0),
+                conventions(),
+                0.01,
+                1e-10,
+            )
+            .map_err(|e| e.to_string())?;
+            if m.runs.iter().any(|r| !r.converged) {
+                return Err("a calibration relaxation did not converge".into());
+            }
+            Ok(m.bulk)
+        }),
+        ("springs.gamma_measured", || {
+            let model = Model::new(
+                &paper_ball()?,
+                Material::paper(0.4),
+                conventions(),
+                GAMMA_LAMBDA_M,
+            )
+            .map_err(|e| e.to_string())?;
+            surface_stress(&model, model.rest_positions(), A)
+                .map(|s| s.gamma)
+                .map_err(|e| e.to_string())
+        }),
+        ("springs.kappa_measured", || Ok(bending()?.kappa.mean)),
+        ("springs.kappa_gaussian_measured", || {
+            Ok(bending()?.kappa_gaussian.mean)
+        }),
+        ("springs.alpha_measured", || {
+            let n = measure_nonlinearity(
+                &paper_ball()?,
+                Material::paper(0.4),
+                conventions(),
+                &STRETCHES,
+                1e-9,
+            )
+            .map_err(|e| e.to_string())?;
+            if n.points.iter().any(|p| !p.converged) {
+                return Err("a finite-stretch relaxation did not converge".into());
+            }
+            Ok(n.alpha)
         }),
         ("springs.fitted_kappa_r", || {
             let lm = fold_lambda_m()?;
