@@ -86,6 +86,8 @@ pub enum Command {
     Mesh(quick::mesh::MeshArgs),
     /// Spring-mesh scene: relax the meshed ball while the activity λ_m falls; CSV, JSON, VTU, plot
     Run(crate::run::RunArgs),
+    /// Measure μ, B, γ(λ_m), κ, κ_G and α̃ of a scene's mesh; the paper's estimates beside them
+    Measure(crate::measure::MeasureArgs),
     /// Join the folders of a grid's shards (`run --shard I/N`) into one grid folder
     Merge(crate::run::merge::MergeArgs),
     /// Write (and with --submit, submit) a Slurm job array running a grid's shards, and its merge
@@ -108,6 +110,7 @@ impl Command {
             Command::Shape(a) => a.run(global),
             Command::Mesh(a) => a.run(global),
             Command::Run(a) => a.run(global),
+            Command::Measure(a) => a.run(global),
             Command::Merge(a) => a.run(global),
             Command::Slurm(a) => a.run(global),
         }

@@ -17,6 +17,7 @@
 //!                                                    # out/quick/series.{csv,json,png,svg}, VTU
 //! elastocap run scene.json --out d --resume          # continue a killed run where it stopped
 //! elastocap run grid.json --out g --shard 0/4        # a scene with lists: one part of its grid
+//! elastocap measure scenes/measure-quick.json      # μ, B, γ, κ, κ_G, α̃ measured on the mesh
 //! elastocap merge --out g g0 g1 g2 g3                # join a grid's shards
 //! elastocap slurm grid.json --out g --submit         # a Slurm job array and its merge job
 //! ```
@@ -51,6 +52,7 @@
 
 pub mod cli;
 pub mod error;
+pub mod measure;
 pub mod output;
 pub mod quick;
 pub mod run;
