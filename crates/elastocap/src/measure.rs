@@ -354,8 +354,8 @@ fn boundary_radius(mesh: &TetMesh) -> anyhow::Result<f64> {
     let n = b.len().max(1) as f64;
     let mut c = [0.0; 3];
     for &i in &b {
-        for k in 0..3 {
-            c[k] += mesh.vertices[i][k] / n;
+        for (ck, xk) in c.iter_mut().zip(mesh.vertices[i]) {
+            *ck += xk / n;
         }
     }
     Ok(b.iter()
@@ -662,8 +662,8 @@ pub fn table(rows: &[Row]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{:<14} {:>24} {:>12} {:>12}  {}",
-        "quantity", "measured ± sd", "paper", "lattice", "equation"
+        "{:<14} {:>24} {:>12} {:>12}  equation",
+        "quantity", "measured ± sd", "paper", "lattice"
     );
     for r in rows {
         let m = match r.error {
