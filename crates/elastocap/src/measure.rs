@@ -4,6 +4,9 @@
 //! surface, κ and κ_G of the surface triangulation on cylinders and spheres, the faceting of the
 //! rest mesh, and α̃ from the finite-stretch response against Mooney–Rivlin.
 //!
+//! Size: the scene schema, its checks, the measurements' table rows and the output form one
+//! subcommand; splitting them would scatter one contract.
+//!
 //! The scene is a run scene's `mesh`, `material`, `conventions`, `continuum` and `solver` keys
 //! (`activity` and `outputs` are accepted and ignored, so a run scene can be measured as it is)
 //! plus the optional `measure` key (`docs/scenes.md`). Prints a table (text) or one JSON object

@@ -23,7 +23,7 @@ pub const ALLOW: &[(&str, &str, &str, &str)] = &[
     (
         "elastocap",
         "",
-        "cli, quick, run",
+        "cli, measure, quick, run",
         "the command-line types (`cli::Global`, `cli::Run`) live beside the dispatcher that \
          calls `quick` and `run`; to move into a `cli` leaf both sides use",
     ),

@@ -2,6 +2,8 @@
 //! the energy of Eq. DiscreteBending, κ_m Σ(1 − n_α·n_β), on bent shapes, and the faceting of
 //! the rest mesh.
 //!
+//! Size: about half is tests (lattice closed forms, cap identity, bad input, faceting).
+//!
 //! A [`SurfacePatch`] is a flat triangulation: a regular triangular lattice, or a cap of the
 //! disordered ball's own surface flattened by the stereographic projection (conformal: every
 //! triangle keeps its angles, only its size changes, and the energy per area of a small
