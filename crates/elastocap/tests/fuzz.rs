@@ -11,6 +11,9 @@
 //! names that key. A corrupted folder that is accepted gives the same `series.csv` (timing
 //! aside) and the same merged `runs.csv` as the intact one, and merge writes nothing outside
 //! `--out`. `PROPTEST_CASES=N cargo test -p elastocap --test fuzz` runs a longer pass.
+//!
+//! Size: the scene fuzzer and the folder fuzzer share the scratch, timing and hostile-value
+//! helpers and the fixed regressions of each bug found; to split into tests/fuzz/ by reader.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 use std::path::{Path, PathBuf};
