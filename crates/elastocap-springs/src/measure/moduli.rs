@@ -68,38 +68,9 @@ pub fn measure_moduli(
             allowed: "0 < strain < 0.2 (small deformations)",
         });
     }
-    let passive = Material {
-        kappa_m: 0.0,
-        ..material
-    };
-    let model = Model::new(mesh, passive, conventions, 1.0)?;
-    let rest = model.rest_positions().to_vec();
-    let e0 = model.energy(&rest);
-    let volume: f64 = model.cell_volumes(&rest)?.iter().sum();
-    let fixed: Vec<usize> = model
-        .topology()
-        .boundary_vertices
-        .iter()
-        .flat_map(|&i| [3 * i, 3 * i + 1, 3 * i + 2])
-        .collect();
-    let mut newton = Newton::new(
-        &model,
-        NewtonOptions {
-            gradient_tol,
-            fixed,
-            lowest_eigenvalue: false,
-            ..Default::default()
-        },
-    )?;
-    let mut run = |f: [[f64; 3]; 3]| -> Result<(f64, f64, bool), Error> {
-        let mut x: Vec<f64> = rest
-            .chunks(3)
-            .flat_map(|p| [0, 1, 2].map(|r| f[r][0] * p[0] + f[r][1] * p[1] + f[r][2] * p[2]))
-            .collect();
-        let affine = model.energy(&x) - e0;
-        let rep = newton.minimize(&model, &mut x)?;
-        Ok((model.energy(&x) - e0, affine, rep.converged))
-    };
+    let mut probe = AffineProbe::new(mesh, material, conventions, gradient_tol)?;
+    let volume = probe.volume;
+    let mut run = |f: [[f64; 3]; 3]| probe.deform(f);
     let mut runs = Vec::new();
     let mut mus = Vec::new();
     for l in [1.0 + strain, 1.0 / (1.0 + strain)] {
@@ -273,4 +244,69 @@ pub fn affine_bulk_modulus(
     let penalty = 2.0 * passive.b_m * vols.iter().map(|v| v * v).sum::<f64>();
     let springs = model.spring_constants().iter().sum::<f64>() / 3.0;
     Ok((penalty + springs) / volume)
+}
+
+/// The passive model (κ_m = 0, λ_m = 1) with its boundary pinned: homogeneous deformations F
+/// of the boundary with the interior relaxed, energies measured from the rest state. Shared by
+/// the small-strain moduli and the finite-stretch fit ([`super::measure_nonlinearity`]).
+pub(super) struct AffineProbe {
+    pub(super) model: Model,
+    rest: Vec<f64>,
+    e0: f64,
+    /// Σ of the rest cell volumes.
+    pub(super) volume: f64,
+    newton: Newton,
+}
+
+impl AffineProbe {
+    pub(super) fn new(
+        mesh: &TetMesh,
+        material: Material,
+        conventions: Conventions,
+        gradient_tol: f64,
+    ) -> Result<Self, Error> {
+        let passive = Material {
+            kappa_m: 0.0,
+            ..material
+        };
+        let model = Model::new(mesh, passive, conventions, 1.0)?;
+        let rest = model.rest_positions().to_vec();
+        let e0 = model.energy(&rest);
+        let volume: f64 = model.cell_volumes(&rest)?.iter().sum();
+        let fixed: Vec<usize> = model
+            .topology()
+            .boundary_vertices
+            .iter()
+            .flat_map(|&i| [3 * i, 3 * i + 1, 3 * i + 2])
+            .collect();
+        let newton = Newton::new(
+            &model,
+            NewtonOptions {
+                gradient_tol,
+                fixed,
+                lowest_eigenvalue: false,
+                ..Default::default()
+            },
+        )?;
+        Ok(AffineProbe {
+            model,
+            rest,
+            e0,
+            volume,
+            newton,
+        })
+    }
+
+    /// x = F·x⁰ on every vertex, then the interior relaxed: (relaxed energy, affine energy,
+    /// converged), both above the rest state.
+    pub(super) fn deform(&mut self, f: [[f64; 3]; 3]) -> Result<(f64, f64, bool), Error> {
+        let mut x: Vec<f64> = self
+            .rest
+            .chunks(3)
+            .flat_map(|p| [0, 1, 2].map(|r| f[r][0] * p[0] + f[r][1] * p[1] + f[r][2] * p[2]))
+            .collect();
+        let affine = self.model.energy(&x) - self.e0;
+        let rep = self.newton.minimize(&self.model, &mut x)?;
+        Ok((self.model.energy(&x) - self.e0, affine, rep.converged))
+    }
 }

@@ -5,9 +5,9 @@
 //! α̃ ~ α_m (Eq. DimensionalAnalysis).
 
 use super::fit2;
-use crate::model::{Conventions, Material, Model};
-use crate::solve::{Newton, NewtonOptions};
-use crate::{Error, Objective};
+use super::moduli::AffineProbe;
+use crate::Error;
+use crate::model::{Conventions, Material};
 use elastocap_mesh::TetMesh;
 use elastocap_shape::UniaxialStretch;
 
@@ -155,43 +155,21 @@ pub fn measure_nonlinearity(
     gradient_tol: f64,
 ) -> Result<Nonlinearity, Error> {
     check_stretches(stretches)?;
-    let passive = Material {
-        kappa_m: 0.0,
-        ..material
-    };
-    let model = Model::new(mesh, passive, conventions, 1.0)?;
-    let rest = model.rest_positions().to_vec();
-    let e0 = model.energy(&rest);
-    let volume: f64 = model.cell_volumes(&rest)?.iter().sum();
-    let fixed: Vec<usize> = model
-        .topology()
-        .boundary_vertices
-        .iter()
-        .flat_map(|&i| [3 * i, 3 * i + 1, 3 * i + 2])
-        .collect();
-    let mut newton = Newton::new(
-        &model,
-        NewtonOptions {
-            gradient_tol,
-            fixed,
-            lowest_eigenvalue: false,
-            ..Default::default()
-        },
-    )?;
+    let mut probe = AffineProbe::new(mesh, material, conventions, gradient_tol)?;
+    let volume = probe.volume;
     let mut points = Vec::with_capacity(stretches.len());
     for &l in stretches {
         let side = 1.0 / l.sqrt();
         let (mut e, mut a, mut ok) = (0.0, 0.0, true);
         for axis in 0..3 {
-            let f = |k: usize| if k == axis { l } else { side };
-            let mut x: Vec<f64> = rest
-                .chunks(3)
-                .flat_map(|p| [p[0] * f(0), p[1] * f(1), p[2] * f(2)])
-                .collect();
-            a += (model.energy(&x) - e0) / 3.0;
-            let rep = newton.minimize(&model, &mut x)?;
-            e += (model.energy(&x) - e0) / 3.0;
-            ok &= rep.converged;
+            let mut f = [[0.0; 3]; 3];
+            for (k, row) in f.iter_mut().enumerate() {
+                row[k] = if k == axis { l } else { side };
+            }
+            let (ek, ak, ck) = probe.deform(f)?;
+            a += ak / 3.0;
+            e += ek / 3.0;
+            ok &= ck;
         }
         let s = UniaxialStretch::new(l);
         points.push(StretchPoint {
@@ -212,7 +190,7 @@ pub fn measure_nonlinearity(
         .collect();
     let (mu, alpha, residual) = fit_mooney_rivlin(&relaxed)?;
     let (mu_affine, alpha_affine, residual_affine) = fit_mooney_rivlin(&affine)?;
-    let (kb, ks) = model.spring_constant_sums();
+    let (kb, ks) = probe.model.spring_constant_sums();
     let bulk_share = kb / (kb + ks);
     let (alpha_network, _) = network_alpha(material.alpha_m * bulk_share, stretches)?;
     Ok(Nonlinearity {
