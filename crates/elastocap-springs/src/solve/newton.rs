@@ -749,20 +749,7 @@ impl Newton {
     /// `rhs` unchanged, when there is no unshifted factorisation (the Hessian there was not
     /// positive definite) or `rhs` has the wrong length.
     pub fn solve_factored(&mut self, rhs: &mut [f64]) -> bool {
-        if rhs.len() != self.pattern.n || self.factor_shift != Some(0.0) {
-            return false;
-        }
-        let Some(factor) = self.factor.as_mut() else {
-            rhs.fill(0.0);
-            return true;
-        };
-        let mut y: Vec<f64> = self.free.iter().map(|&i| rhs[i]).collect();
-        factor.solve(&mut y);
-        rhs.fill(0.0);
-        for (&i, v) in self.free.iter().zip(y) {
-            rhs[i] = v;
-        }
-        true
+        self.factor_shift == Some(0.0) && self.solve_shifted(rhs)
     }
 
     /// The lowest-eigenvalue estimate described on [`Newton`].
