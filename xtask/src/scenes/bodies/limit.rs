@@ -10,7 +10,7 @@
 //! checked, not assumed. The surface stress of the pre-stressed network then falls as k_m/a²
 //! ∝ a at fixed λ_m: a finer mesh needs a smaller λ_m for the same |γ̃_R|.
 
-use super::{BodyRun, MU_STRAIN, body_run, conventions, conventions_json};
+use super::{BodyRun, MU_STRAIN, body_run, conventions, conventions_json, poly_fit};
 use crate::ctx::Ctx;
 use crate::plot::{self, Axis, Chart, Legend, Series, color};
 use anyhow::anyhow;
@@ -68,24 +68,6 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
         0.0
     };
     (m, s)
-}
-
-/// Least-squares fit y = c₀ + c₁x (+ c₂x²): coefficients and the standard error of c₀ from
-/// the residuals (None with too few points).
-fn poly_fit(pts: &[(f64, f64)], degree: usize) -> Option<(Vec<f64>, f64)> {
-    let n = pts.len();
-    let p = degree + 1;
-    if n <= p {
-        return None;
-    }
-    let a = nalgebra::DMatrix::from_fn(n, p, |i, j| pts[i].0.powi(j as i32));
-    let y = nalgebra::DVector::from_iterator(n, pts.iter().map(|q| q.1));
-    let ata = a.transpose() * &a;
-    let inv = ata.try_inverse()?;
-    let c = &inv * a.transpose() * &y;
-    let r = &y - &a * &c;
-    let s2 = r.norm_squared() / (n - p) as f64;
-    Some((c.iter().copied().collect(), (s2 * inv[(0, 0)]).sqrt()))
 }
 
 pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {

@@ -280,22 +280,31 @@ pub(super) fn body_run(
 /// Least-squares slope of ln y against ln x over the points with x, y > 0 (`None` for fewer
 /// than three).
 pub(super) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
-    let pts: Vec<(f64, f64)> = pts
+    let logs: Vec<(f64, f64)> = pts
         .iter()
         .filter(|(a, b)| *a > 0.0 && *b > 0.0)
         .map(|&(a, b)| (a.ln(), b.ln()))
         .collect();
-    if pts.len() < 3 {
+    poly_fit(&logs, 1).map(|(c, _)| c[1])
+}
+
+/// Least-squares fit y = c₀ + c₁x (+ c₂x² …, `degree`): the coefficients and the standard
+/// error of c₀ from the residuals (`None` with no more points than coefficients, or a singular
+/// system).
+pub(super) fn poly_fit(pts: &[(f64, f64)], degree: usize) -> Option<(Vec<f64>, f64)> {
+    let n = pts.len();
+    let p = degree + 1;
+    if n <= p {
         return None;
     }
-    let n = pts.len() as f64;
-    let (mx, my) = (
-        pts.iter().map(|p| p.0).sum::<f64>() / n,
-        pts.iter().map(|p| p.1).sum::<f64>() / n,
-    );
-    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
-    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    (sxx > 0.0).then(|| sxy / sxx)
+    let a = nalgebra::DMatrix::from_fn(n, p, |i, j| pts[i].0.powi(j as i32));
+    let y = nalgebra::DVector::from_iterator(n, pts.iter().map(|q| q.1));
+    let ata = a.transpose() * &a;
+    let inv = ata.try_inverse()?;
+    let c = &inv * a.transpose() * &y;
+    let r = &y - &a * &c;
+    let s2 = r.norm_squared() / (n - p) as f64;
+    Some((c.iter().copied().collect(), (s2 * inv[(0, 0)]).sqrt()))
 }
 
 #[cfg(test)]
