@@ -239,7 +239,8 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
     }
     for (i, t) in th.iter().enumerate() {
         let l2 = t["l2_threshold_gamma_r_abs"].as_f64().unwrap_or(f64::NAN);
-        let k = t["kappa"].as_str().unwrap_or("");
+        // Short legend names (the JSON names the κ in full): the κ̃_R each line uses.
+        let k = format!("κ̃_R = {:.2}", t["kappa_r"].as_f64().unwrap_or(f64::NAN));
         if let Some(g) = t["critical_gamma_r_abs"].as_f64() {
             tr = tr.with(Series::dashed(
                 &format!("critical point, {k}"),
@@ -264,7 +265,7 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
         runs.iter().map(|r| (r.edge_mean, r.mu)).collect(),
         color(2),
     ));
-    mu.legend = Legend::LowerRight;
+    mu.legend = Legend::UpperLeft;
     let mut br = Chart::new(
         "c  shape against activity (seed 1)",
         Axis::lin("|γ̃_R|"),

@@ -198,6 +198,8 @@ pub(super) fn universality(ctx: &mut Ctx) -> anyhow::Result<()> {
             });
     }
     jumps.legend = Legend::Outside;
+    // Both bodies' lines span the full width at the top and bottom of the panel.
+    folds.legend = Legend::Outside;
     plot::save(ctx, "", 2, 2, &[strain, eig, folds, jumps])?;
     Ok(())
 }
