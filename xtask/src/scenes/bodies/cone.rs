@@ -324,7 +324,7 @@ fn cone_charts(profiles: &[Profile], kappa_m: f64, letters: [&str; 3]) -> Vec<Ch
     // a: profile (R, −Z); b: stretch against z; c: ln Z against ln R.
     let mut prof = Chart::new(
         &format!(
-            "{}  κ_m = {kappa_m}: profile, simulation (points), slice model (lines)",
+            "{}  κ_m = {kappa_m}: profile (lines: slice model)",
             letters[0]
         ),
         Axis::lin("distance from the axis R"),
@@ -332,7 +332,7 @@ fn cone_charts(profiles: &[Profile], kappa_m: f64, letters: [&str; 3]) -> Vec<Ch
     );
     let mut stretch = Chart::new(
         &format!(
-            "{}  κ_m = {kappa_m}: axial stretch of each slice",
+            "{}  κ_m = {kappa_m}: stretch per slice",
             letters[1]
         ),
         Axis::log("undeformed depth below the tip z"),
