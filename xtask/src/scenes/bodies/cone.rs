@@ -331,10 +331,7 @@ fn cone_charts(profiles: &[Profile], kappa_m: f64, letters: [&str; 3]) -> Vec<Ch
         Axis::lin("depth below the tip −Z"),
     );
     let mut stretch = Chart::new(
-        &format!(
-            "{}  κ_m = {kappa_m}: stretch per slice",
-            letters[1]
-        ),
+        &format!("{}  κ_m = {kappa_m}: stretch per slice", letters[1]),
         Axis::log("undeformed depth below the tip z"),
         Axis::log("stretch dZ/dz"),
     );
