@@ -145,7 +145,7 @@ fn check_stretches(stretches: &[f64]) -> Result<(), Error> {
 /// paper's α̃ ~ α_m (Eq. DimensionalAnalysis).
 ///
 /// Errors: fewer than two distinct stretches, a stretch outside [0.5, 2] or within 0.005 of 1
-/// ([`Error::InvalidInput`], [`Error::InvalidParameter`]); what [`Model::new`] and [`Newton`]
+/// ([`Error::InvalidInput`], [`Error::InvalidParameter`]); what [`crate::Model::new`] and [`crate::solve::Newton`]
 /// reject; a fit without a positive μ.
 pub fn measure_nonlinearity(
     mesh: &TetMesh,
