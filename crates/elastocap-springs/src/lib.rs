@@ -20,6 +20,7 @@ mod model;
 pub mod solve;
 pub mod spectrum;
 pub mod sweep;
+pub mod transition;
 
 pub use error::Error;
 pub use hessian::{Objective, SparsePattern};

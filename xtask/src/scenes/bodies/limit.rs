@@ -10,40 +10,22 @@
 //! checked, not assumed. The surface stress of the pre-stressed network then falls as k_m/a²
 //! ∝ a at fixed λ_m: a finer mesh needs a smaller λ_m for the same |γ̃_R|.
 
-use super::{BodyRun, MU_STRAIN, body_run, conventions, conventions_json, poly_fit};
+use super::{BodyRun, MU_STRAIN, conventions, conventions_json};
 use crate::ctx::Ctx;
 use crate::plot::{self, Axis, Chart, Legend, Series, color};
-use anyhow::anyhow;
-use elastocap_mesh::{Solid, ball, edge_for_vertices};
+use elastocap_mesh::{Solid, edge_for_vertices};
 use elastocap_shape::critical_point;
 use elastocap_springs::continuum::{lattice_kappa, paper_kappa};
-use elastocap_springs::measure::measure_moduli;
 use elastocap_springs::sweep::SweepOptions;
-use elastocap_springs::{Material, Model};
-use rayon::prelude::*;
+use elastocap_springs::transition::{GAMMA_C2, LimitOptions, continuum_limit as study};
 use serde::Serialize;
 use serde_json::json;
 use std::time::Instant;
 
 /// The α_m of the paper's fitted sweep.
 const ALPHA_M: f64 = 0.4;
-/// Γ_c(2) = −19/20: the l = 2 threshold of Eq. DispersionSphere at κ̃_R = 0
-/// (docs/paper-corrections.md); with bending γ̃_R,c = Γ_c(2) − 6κ̃_R.
-const GAMMA_C2: f64 = -0.95;
 
-/// The material at mesh edge `edge`, scaled from the paper's at `edge0` (k_m ∝ a³,
-/// B_m ∝ a⁻³).
-fn scaled_material(edge: f64, edge0: f64) -> Material {
-    let s = edge / edge0;
-    Material {
-        k_m: 0.013 * s * s * s,
-        alpha_m: ALPHA_M,
-        kappa_m: 2.5,
-        b_m: 5e4 / (s * s * s),
-    }
-}
-
-/// One (edge, seed) run.
+/// One (edge, seed) run, as the scene writes it.
 #[derive(Clone, Debug, Serialize)]
 struct LimitRun {
     edge: f64,
@@ -103,43 +85,38 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
                "stop": "two accepted steps past the first |strain| > 0.25, or two consecutive unconverged relaxations"}),
     );
     let t0 = Instant::now();
-    let jobs: Vec<(f64, u64)> = edges
-        .iter()
-        .flat_map(|&e| seeds.iter().map(move |&s| (e, s)))
-        .collect();
-    let pb = ctx.progress(jobs.len() as u64, "sweeps");
-    let runs: Vec<LimitRun> = jobs
-        .par_iter()
-        .map(|&(edge, seed)| -> anyhow::Result<LimitRun> {
-            let mesh = ball(1.0, edge, seed)?;
-            let material = scaled_material(edge, edge0);
-            let mm = measure_moduli(&mesh, material, c, MU_STRAIN, 1e-10)?;
-            if mm.runs.iter().any(|r| !r.converged) {
-                return Err(anyhow!(
-                    "a μ calibration relaxation did not converge (edge {edge}, seed {seed})"
-                ));
-            }
-            let edge_mean = Model::new(&mesh, material, c, 1.0)?.edge_mean();
-            let run = body_run("ball", &mesh, mm.mu_spheroid, material, &opts)?;
-            pb.inc(1);
-            Ok(LimitRun {
-                edge,
-                seed,
-                vertices: mesh.vertices.len(),
-                edge_mean,
-                material: [
-                    material.k_m,
-                    material.alpha_m,
-                    material.kappa_m,
-                    material.b_m,
-                ],
-                mu: mm.mu_spheroid,
-                run,
-            })
-        })
-        .collect::<anyhow::Result<_>>()?;
+    let lo = LimitOptions {
+        edges: edges.clone(),
+        edge0,
+        seeds: seeds.clone(),
+        alpha_m: ALPHA_M,
+        conventions: c,
+        sweep: opts.clone(),
+        mu_strain: MU_STRAIN,
+        mu_gradient_tol: 1e-10,
+    };
+    let pb = ctx.progress((edges.len() * seeds.len()) as u64, "sweeps");
+    let limit = study(&lo, |_| pb.inc(1))?;
     pb.finish_and_clear();
     ctx.param("seconds", t0.elapsed().as_secs_f64());
+    let runs: Vec<LimitRun> = limit
+        .runs
+        .iter()
+        .map(|r| LimitRun {
+            edge: r.edge,
+            seed: r.seed,
+            vertices: r.run.vertices,
+            edge_mean: r.edge_mean,
+            material: [
+                r.material.k_m,
+                r.material.alpha_m,
+                r.material.kappa_m,
+                r.material.b_m,
+            ],
+            mu: r.mu,
+            run: BodyRun::new("ball", r.run.clone()),
+        })
+        .collect();
 
     // Per spacing: μ and the transition, mean ± std over seeds.
     let mut per_edge = Vec::new();
@@ -169,10 +146,9 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
             "snap_through": mine.iter().map(|r| r.run.snap_through).collect::<Vec<_>>(),
         }));
     }
-    let lin = poly_fit(&pts, 1);
-    let quad = poly_fit(&pts, 2);
     let mu_all: Vec<f64> = runs.iter().map(|r| r.mu).collect();
-    let (mu_bar, mu_sd) = mean_std(&mu_all);
+    let (_, mu_sd) = mean_std(&mu_all);
+    let mu_bar = limit.mu_mean;
     // The continuum theory at the measured μ: κ̃_R with the lattice κ = √3κ_m/2 and with
     // Eq. kappamtokappa's κ_m/(2√3); the l = 2 threshold and the critical point.
     let theory = |kappa: f64, name: &str| -> anyhow::Result<serde_json::Value> {
@@ -183,7 +159,8 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
             Err(e) => (None, None, Some(e.to_string())),
         };
         Ok(json!({"kappa": name, "kappa_value": kappa, "kappa_r": kr,
-                  "l2_threshold_gamma_r_abs": -(GAMMA_C2 - 6.0 * kr),
+                  "l2_threshold_gamma_r_abs": limit.l2_threshold(kappa),
+                  "gamma_c2": GAMMA_C2,
                   "critical_gamma_r_abs": g_star, "critical_alpha": a_star,
                   "no_critical_point": why}))
     };
@@ -191,16 +168,16 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
         theory(lattice_kappa(2.5), "lattice √3κ_m/2")?,
         theory(paper_kappa(2.5), "Eq. kappamtokappa κ_m/(2√3)")?,
     ];
-    let extrapolated = lin.as_ref().map(|(c, se)| (c[0], *se));
+    let extrapolated = limit.linear.map(|(c0, _, se)| (c0, se));
     ctx.data("per_edge", &per_edge);
     ctx.data(
         "extrapolation",
         json!({
             "variable": "mean edge ā of each mesh",
-            "linear": lin.as_ref().map(|(c, se)| json!({"intercept": c[0], "slope": c[1], "intercept_se": se})),
-            "quadratic": quad.as_ref().map(|(c, se)| json!({"intercept": c[0], "intercept_se": se, "coefficients": c})),
-            "model_spread": match (&lin, &quad) {
-                (Some((l, _)), Some((q, _))) => Some((l[0] - q[0]).abs()),
+            "linear": limit.linear.map(|(c0, c1, se)| json!({"intercept": c0, "slope": c1, "intercept_se": se})),
+            "quadratic": limit.quadratic.map(|(c0, se)| json!({"intercept": c0, "intercept_se": se})),
+            "model_spread": match (limit.linear, limit.quadratic) {
+                (Some((l, _, _)), Some((q, _))) => Some((l - q).abs()),
                 _ => None,
             },
         }),
@@ -230,10 +207,10 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
         Axis::lin("|γ̃_R| at the transition"),
     )
     .with(Series::points("runs (each seed)", pts.clone(), color(0)));
-    if let Some((c, _)) = &lin {
+    if let Some((c0, c1, _)) = limit.linear {
         tr = tr.with(Series::line(
             "linear extrapolation",
-            vec![(0.0, c[0]), (amax, c[0] + c[1] * amax)],
+            vec![(0.0, c0), (amax, c0 + c1 * amax)],
             color(0),
         ));
     }
@@ -288,35 +265,4 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
     br.legend = Legend::Outside;
     plot::save(ctx, "", 1, 3, &[tr, mu, br])?;
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn polynomial_fit_recovers_exact_lines_and_quadratics() {
-        let pts: Vec<(f64, f64)> = (0..6)
-            .map(|i| (i as f64 * 0.1, 2.0 - 3.0 * i as f64 * 0.1))
-            .collect();
-        let (c, se) = poly_fit(&pts, 1).unwrap();
-        assert!((c[0] - 2.0).abs() < 1e-12 && (c[1] + 3.0).abs() < 1e-12 && se < 1e-10);
-        let q: Vec<(f64, f64)> = (0..6)
-            .map(|i| {
-                let x = i as f64 * 0.1;
-                (x, 1.0 + x + 4.0 * x * x)
-            })
-            .collect();
-        let (c, _) = poly_fit(&q, 2).unwrap();
-        assert!((c[0] - 1.0).abs() < 1e-10 && (c[2] - 4.0).abs() < 1e-9);
-        assert!(poly_fit(&q[..2], 1).is_none());
-    }
-
-    #[test]
-    fn the_scaling_keeps_the_paper_material_at_the_paper_edge() {
-        let m = scaled_material(0.233, 0.233);
-        assert_eq!(m, Material::paper(ALPHA_M));
-        let h = scaled_material(0.1165, 0.233);
-        assert!((h.k_m - 0.013 / 8.0).abs() < 1e-15 && (h.b_m - 4e5).abs() < 1e-6);
-    }
 }

@@ -17,14 +17,15 @@
 //! rest, and the cube relaxes into a ball (inverted cells included) before any activity.
 
 use super::Scene;
-use anyhow::anyhow;
 use elastocap_mesh::{Solid, TetMesh, mesh_solid};
-use elastocap_springs::continuum::model_surface_stress;
-use elastocap_springs::sweep::{SweepOptions, sweep};
-use elastocap_springs::{BendingReference, Conventions, Material, Model, SpringConstant};
+use elastocap_springs::sweep::SweepOptions;
+pub(super) use elastocap_springs::transition::poly_fit;
+use elastocap_springs::transition::{FirstTransition, first_transition};
+#[cfg(test)]
+use elastocap_springs::transition::{gyration_axes, signed_strain};
+use elastocap_springs::{BendingReference, Conventions, Material, SpringConstant};
 use serde::Serialize;
 use serde_json::json;
-use std::time::Instant;
 
 mod cone;
 mod limit;
@@ -81,56 +82,11 @@ pub(super) fn conventions_json(c: &Conventions) -> serde_json::Value {
     })
 }
 
-/// Semi-axes of the gyration tensor of the vertices (square roots of its eigenvalues), sorted
-/// and divided by their geometric mean: (1, 1, 1) for any spherical top (ball or cube).
-pub(super) fn gyration_axes(x: &[f64]) -> anyhow::Result<[f64; 3]> {
-    let n = x.len() / 3;
-    if n == 0 {
-        return Err(anyhow!("no vertices"));
-    }
-    let mut c = [0.0; 3];
-    for p in x.chunks_exact(3) {
-        for k in 0..3 {
-            c[k] += p[k] / n as f64;
-        }
-    }
-    let mut m = nalgebra::Matrix3::<f64>::zeros();
-    for p in x.chunks_exact(3) {
-        for a in 0..3 {
-            for b in 0..3 {
-                m[(a, b)] += (p[a] - c[a]) * (p[b] - c[b]) / n as f64;
-            }
-        }
-    }
-    let e = m.symmetric_eigen().eigenvalues;
-    let mut v = [
-        e[0].max(0.0).sqrt(),
-        e[1].max(0.0).sqrt(),
-        e[2].max(0.0).sqrt(),
-    ];
-    v.sort_by(f64::total_cmp);
-    let g = (v[0] * v[1] * v[2]).cbrt();
-    if g.is_nan() || g <= 0.0 {
-        return Err(anyhow!("degenerate vertex cloud"));
-    }
-    Ok(v.map(|a| a / g))
-}
-
-/// Signed uniaxial strain of sorted normalised axes: ln of the odd axis over the mean of the
-/// other two, positive for prolate (the long axis is the odd one), negative for oblate.
-pub(super) fn signed_strain(s: [f64; 3]) -> f64 {
-    let prolate = (s[2] / s[1]).ln() >= (s[1] / s[0]).ln();
-    if prolate {
-        (s[2] / (s[0] * s[1]).sqrt()).ln()
-    } else {
-        (s[0] / (s[1] * s[2]).sqrt()).ln()
-    }
-}
-
 // ---------------------------------------------------------------------------------------------
 // A body's sweep to its first transition (universality, continuum-limit)
 
-/// One accepted step of a body's sweep.
+/// One step of a body's sweep, as the scenes write it
+/// ([`elastocap_springs::transition::TransitionStep`]).
 #[derive(Clone, Debug, Serialize)]
 pub(super) struct BodyStep {
     pub(super) lambda_m: f64,
@@ -145,12 +101,8 @@ pub(super) struct BodyStep {
     pub(super) inverted_cells: usize,
 }
 
-/// |signed strain| above which a body has left the spherical top: the transition.
-const TRANSITION_STRAIN: f64 = 0.25;
-/// Accepted steps followed past the transition (to see where the new branch goes).
-const STEPS_PAST: usize = 2;
-
-/// A body's sweep to its first transition.
+/// A body's sweep to its first transition, as the scenes write it
+/// ([`elastocap_springs::transition::FirstTransition`] with the body's name).
 #[derive(Clone, Debug, Serialize)]
 pub(super) struct BodyRun {
     pub(super) body: &'static str,
@@ -158,12 +110,11 @@ pub(super) struct BodyRun {
     pub(super) vertices: usize,
     pub(super) mu: f64,
     pub(super) steps: Vec<BodyStep>,
-    /// λ_m of the last step with |strain| ≤ TRANSITION_STRAIN and of the first beyond it.
+    /// λ_m of the last step with |strain| ≤ 0.25 and of the first beyond it.
     pub(super) transition: Option<(f64, f64)>,
     /// |γ̃_R| at the transition's midpoint.
     pub(super) transition_gamma_r_abs: Option<f64>,
-    /// The sweep found a fold there (a jump that does not shrink with the step: a
-    /// snap-through), not a fast continuous change.
+    /// The sweep found a fold there (a snap-through), not a fast continuous change.
     pub(super) snap_through: bool,
     /// Signed strain just before and just after the transition.
     pub(super) strain_before: Option<f64>,
@@ -173,6 +124,39 @@ pub(super) struct BodyRun {
     /// The sweep stopped after two consecutive relaxations that did not converge.
     pub(super) stopped_unconverged: bool,
     pub(super) seconds: f64,
+}
+
+impl BodyRun {
+    pub(super) fn new(body: &'static str, r: FirstTransition) -> Self {
+        BodyRun {
+            body,
+            alpha_m: r.alpha_m,
+            vertices: r.vertices,
+            mu: r.mu,
+            steps: r
+                .steps
+                .into_iter()
+                .map(|s| BodyStep {
+                    lambda_m: s.lambda_m,
+                    gamma: s.gamma,
+                    gamma_r_abs: s.gamma_r_abs,
+                    gyration_axes: s.gyration_axes,
+                    signed_strain: s.signed_strain,
+                    lowest_eigenvalue: s.lowest_eigenvalue,
+                    converged: s.converged,
+                    inverted_cells: s.inverted_cells,
+                })
+                .collect(),
+            transition: r.transition,
+            transition_gamma_r_abs: r.transition_gamma_r_abs,
+            snap_through: r.snap_through,
+            strain_before: r.strain_before,
+            strain_after: r.strain_after,
+            selected: r.selected.map(|s| s.as_str()),
+            stopped_unconverged: r.stopped_unconverged,
+            seconds: r.seconds,
+        }
+    }
 }
 
 pub(super) fn body_mesh(body: &str, edge: f64) -> anyhow::Result<TetMesh> {
@@ -186,6 +170,7 @@ pub(super) fn body_mesh(body: &str, edge: f64) -> anyhow::Result<TetMesh> {
     Ok(mesh_solid(&solid, edge, SEED)?)
 }
 
+/// [`first_transition`] of `mesh` under the scenes' [`conventions`], named `body`.
 pub(super) fn body_run(
     body: &'static str,
     mesh: &TetMesh,
@@ -193,88 +178,10 @@ pub(super) fn body_run(
     material: Material,
     opts: &SweepOptions,
 ) -> anyhow::Result<BodyRun> {
-    let alpha_m = material.alpha_m;
-    let t0 = Instant::now();
-    let mut model = Model::new(mesh, material, conventions(), opts.from)?;
-    let mut x = model.rest_positions().to_vec();
-    let mut steps = Vec::new();
-    let mut transition = None;
-    let mut snap_through = false;
-    let mut strain_before = None;
-    let mut strain_after = None;
-    let mut last: Option<(f64, f64)> = None; // (λ_m, strain) of the last converged step
-    let mut past = 0;
-    let mut failures = 0;
-    let mut stopped_unconverged = false;
-    let mut done = false;
-    let result = sweep(&mut model, &mut x, opts, |r, xs| {
-        let axes = gyration_axes(xs).map_err(|e| elastocap_springs::Error::InvalidInput {
-            what: e.to_string(),
-        })?;
-        let s = signed_strain(axes);
-        steps.push(BodyStep {
-            lambda_m: r.lambda_m,
-            gamma: r.gamma_stress,
-            gamma_r_abs: r.gamma_stress.abs() / mu,
-            gyration_axes: axes,
-            signed_strain: s,
-            lowest_eigenvalue: r.report.lowest_eigenvalue,
-            converged: r.report.converged,
-            inverted_cells: r.inverted_cells,
-        });
-        let stop = |what: &str| elastocap_springs::Error::InvalidInput { what: what.into() };
-        if !r.report.converged {
-            failures += 1;
-            if failures >= 2 {
-                stopped_unconverged = true;
-                return Err(stop("two consecutive relaxations did not converge"));
-            }
-            return Ok(());
-        }
-        failures = 0;
-        if transition.is_some() {
-            past += 1;
-        } else if s.abs() > TRANSITION_STRAIN {
-            transition = Some((last.map_or(opts.from, |l| l.0), r.lambda_m));
-            snap_through = r.fold.is_some() || r.snap_through;
-            strain_before = last.map(|l| l.1);
-            strain_after = Some(s);
-        }
-        last = Some((r.lambda_m, s));
-        if past >= STEPS_PAST {
-            done = true;
-            return Err(stop("followed past the transition"));
-        }
-        Ok(())
-    });
-    if let Err(e) = result
-        && !done
-        && !stopped_unconverged
-    {
-        return Err(e.into());
-    }
-    let transition_gamma_r_abs = match transition {
-        Some((a, b)) => {
-            model.set_lambda_m(0.5 * (a + b))?;
-            Some(model_surface_stress(&model).abs() / mu)
-        }
-        None => None,
-    };
-    Ok(BodyRun {
+    Ok(BodyRun::new(
         body,
-        alpha_m,
-        vertices: mesh.vertices.len(),
-        mu,
-        steps,
-        transition,
-        transition_gamma_r_abs,
-        snap_through,
-        strain_before,
-        selected: strain_after.map(|s| if s >= 0.0 { "prolate" } else { "oblate" }),
-        strain_after,
-        stopped_unconverged,
-        seconds: t0.elapsed().as_secs_f64(),
-    })
+        first_transition(mesh, material, conventions(), mu, opts)?,
+    ))
 }
 
 /// Least-squares slope of ln y against ln x over the points with x, y > 0 (`None` for fewer
@@ -286,25 +193,6 @@ pub(super) fn fit_slope(pts: &[(f64, f64)]) -> Option<f64> {
         .map(|&(a, b)| (a.ln(), b.ln()))
         .collect();
     poly_fit(&logs, 1).map(|(c, _)| c[1])
-}
-
-/// Least-squares fit y = c₀ + c₁x (+ c₂x² …, `degree`): the coefficients and the standard
-/// error of c₀ from the residuals (`None` with no more points than coefficients, or a singular
-/// system).
-pub(super) fn poly_fit(pts: &[(f64, f64)], degree: usize) -> Option<(Vec<f64>, f64)> {
-    let n = pts.len();
-    let p = degree + 1;
-    if n <= p {
-        return None;
-    }
-    let a = nalgebra::DMatrix::from_fn(n, p, |i, j| pts[i].0.powi(j as i32));
-    let y = nalgebra::DVector::from_iterator(n, pts.iter().map(|q| q.1));
-    let ata = a.transpose() * &a;
-    let inv = ata.try_inverse()?;
-    let c = &inv * a.transpose() * &y;
-    let r = &y - &a * &c;
-    let s2 = r.norm_squared() / (n - p) as f64;
-    Some((c.iter().copied().collect(), (s2 * inv[(0, 0)]).sqrt()))
 }
 
 #[cfg(test)]
