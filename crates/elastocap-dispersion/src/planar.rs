@@ -328,10 +328,34 @@ impl Params {
     /// let vg = Params::active(0.0).group_velocity(1e-9).unwrap();
     /// assert!((vg.re - 0.955_312_501_025_631_5).abs() < 1e-8);
     /// ```
+    ///
+    /// Computed as (w + q̃ w′ ∂p/∂q̃ / 2)/√w with ω̃² = q̃² w: the factor q̃ cancels analytically, so
+    /// the Rayleigh limit v_g → ξ holds down to the smallest q̃ (where ω̃² itself underflows).
+    /// At the critical point (q̃*, κ̃*) = (3, 1/27), where the two roots merge, ω̃ ∝ |q̃ − q̃*|
+    /// has a cusp and no derivative: that point is an [`Error::InvalidParameter`] on `q_gamma`.
     pub fn group_velocity(&self, q_gamma: f64) -> Result<Complex64, Error> {
         let r = self.solve(q_gamma)?;
-        let d = domega2_dq_at(self, q_gamma, &r);
-        Ok(Complex64::new(d, 0.0) / (2.0 * r.omega))
+        let q = q_gamma;
+        let (w, wp, _) = w_derivs(r.e, r.p);
+        let num = w + q * wp * dp_dq(self, q) / 2.0;
+        if w == 0.0 {
+            if num == 0.0 || num.is_nan() {
+                return Err(Error::InvalidParameter {
+                    name: "q_gamma",
+                    value: q,
+                    allowed: "a wavenumber off the double root of the critical point \
+                              (there ω̃ ∝ |q̃ − q̃*| and the group velocity has no value)",
+                });
+            }
+            // A band edge: ω̃ = 0 with dω̃²/dq̃ ≠ 0.
+            return Ok(Complex64::new(f64::INFINITY.copysign(num), 0.0));
+        }
+        Ok(if w > 0.0 {
+            Complex64::new(num / w.sqrt(), 0.0)
+        } else {
+            // ω̃ = iq̃√−w: v_g = num/(i√−w) = −i num/√−w.
+            Complex64::new(0.0, -num / (-w).sqrt())
+        })
     }
 
     /// The radiating (leaky) capillary root: the complex pair of the cubic, taking $\operatorname{Im} a < 0$
@@ -376,8 +400,13 @@ impl Params {
 
 fn domega2_dq_at(par: &Params, q: f64, r: &Root) -> f64 {
     let (w, wp, _) = w_derivs(r.e, r.p);
-    let p_q = par.tension.sign() + 3.0 * par.kappa_gamma * q * q;
-    2.0 * q * w + q * q * wp * p_q
+    2.0 * q * w + q * q * wp * dp_dq(par, q)
+}
+
+/// ∂p/∂q̃ = sgn γ + 3κ̃q̃², grouped as (κ̃q̃)q̃ so that κ̃ up to `f64::MAX` does not overflow
+/// where κ̃q̃² is small.
+fn dp_dq(par: &Params, q: f64) -> f64 {
+    par.tension.sign() + 3.0 * ((par.kappa_gamma * q) * q)
 }
 
 /// Eq. (DispersionDimensionless) evaluated directly (real arithmetic, $\tilde\omega^2 \le \tilde q^2$),

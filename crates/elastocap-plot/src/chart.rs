@@ -244,7 +244,10 @@ impl Chart {
     }
 }
 
-fn tick_label(log: bool, v: f64) -> String {
+/// The label of a tick at `v` on an axis spanning `span` (in axis units: decades on a log axis).
+/// A linear tick within 10⁻⁹ of the span of zero is zero: the tick generator's rounding leaves
+/// values like −1.1e-16 where the axis crosses 0.
+fn tick_label(log: bool, v: f64, span: f64) -> String {
     if log {
         let r = v.round();
         if (v - r).abs() < 1e-9 {
@@ -267,7 +270,9 @@ fn tick_label(log: bool, v: f64) -> String {
         }
     } else {
         let a = v.abs();
-        if a != 0.0 && !(1e-3..1e4).contains(&a) {
+        if a <= 1e-9 * span.abs() {
+            "0".into()
+        } else if a != 0.0 && !(1e-3..1e4).contains(&a) {
             format!("{v:.1e}")
         } else {
             let s = format!("{v:.4}");
@@ -300,8 +305,9 @@ impl Draw for Chart {
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(pe)?;
         let (xlog, ylog) = (self.x.log, self.y.log);
-        let xf = move |v: &f64| tick_label(xlog, *v);
-        let yf = move |v: &f64| tick_label(ylog, *v);
+        let (xs, ys) = (x1 - x0, y1 - y0);
+        let xf = move |v: &f64| tick_label(xlog, *v, xs);
+        let yf = move |v: &f64| tick_label(ylog, *v, ys);
         chart
             .configure_mesh()
             .x_desc(self.x.label.as_str())
@@ -515,13 +521,23 @@ mod tests {
 
     #[test]
     fn log_ticks_are_powers_of_ten() {
-        assert_eq!(tick_label(true, -4.0), "1e-4");
-        assert_eq!(tick_label(true, 0.0), "1");
-        assert_eq!(tick_label(false, 0.25), "0.25");
-        assert_eq!(tick_label(false, 3.0), "3");
+        assert_eq!(tick_label(true, -4.0, 5.0), "1e-4");
+        assert_eq!(tick_label(true, 0.0, 5.0), "1");
+        assert_eq!(tick_label(false, 0.25, 1.0), "0.25");
+        assert_eq!(tick_label(false, 3.0, 1.0), "3");
         // Off-decade ticks keep their significant digits in every decade.
-        assert_eq!(tick_label(true, -3.5), "3.2e-4");
-        assert_eq!(tick_label(true, 0.5), "3.16");
+        assert_eq!(tick_label(true, -3.5, 5.0), "3.2e-4");
+        assert_eq!(tick_label(true, 0.5, 5.0), "3.16");
+    }
+
+    #[test]
+    fn a_rounded_zero_tick_reads_0_but_small_axes_keep_their_values() {
+        // The tick generator's 0 on an axis from −0.5 to 0.5 (seen in the springs bench).
+        assert_eq!(tick_label(false, -1.1e-16, 1.0), "0");
+        assert_eq!(tick_label(false, 1e-17, 1.0), "0");
+        // On an axis of span 1e-12, 1e-13 is a real tick.
+        assert_eq!(tick_label(false, 1e-13, 1e-12), "1.0e-13");
+        assert_eq!(tick_label(false, -2e-4, 1e-3), "-2.0e-4");
     }
 
     #[test]

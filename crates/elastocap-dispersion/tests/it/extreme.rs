@@ -71,6 +71,39 @@ fn value_or_named<T>(r: Result<T, Error>, names: &[&str], leaky: bool, what: &st
     }
 }
 
+/// The group velocity's small-q̃ limit is the Rayleigh speed ξ, down to the smallest subnormal
+/// q̃ (it was 0/0 = NaN once ω̃² underflowed), and the critical point's double root is a typed
+/// error, not NaN.
+#[test]
+fn group_velocity_keeps_the_rayleigh_limit_and_names_the_cusp() {
+    let xi = Params::active(0.0).group_velocity(1e-9).unwrap().re;
+    for q in [1e-100, 1e-200, 1e-300, 5e-324] {
+        for k in [0.0, 1.0, 1e4] {
+            let v = Params::active(k).group_velocity(q).unwrap();
+            assert!(
+                v.im == 0.0 && (v.re - xi).abs() < 1e-8,
+                "q = {q}, κ = {k}: {v}"
+            );
+        }
+    }
+    let (qc, kc) = planar::critical_point();
+    match Params::active(kc).group_velocity(qc) {
+        Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, "q_gamma"),
+        Ok(v) => assert!(v.re.is_finite() && v.im.is_finite(), "{v}"),
+        Err(e) => panic!("{e}"),
+    }
+    // Either side of the cusp: v_g = ±c with the same |c|, and the complex step agrees.
+    let h = 1e-4;
+    let (lo, hi) = (
+        Params::active(kc).group_velocity(qc - h).unwrap(),
+        Params::active(kc).group_velocity(qc + h).unwrap(),
+    );
+    assert!(
+        lo.re < 0.0 && hi.re > 0.0 && (lo.re + hi.re).abs() < 1e-3 * hi.re,
+        "{lo} {hi}"
+    );
+}
+
 fn finite(w: Complex64) -> bool {
     w.re.is_finite() && w.im.is_finite()
 }
@@ -98,14 +131,12 @@ fn planar_entry_points_on_hostile_arguments() {
                             let res = planar::residual(tension, k, q, r.omega2);
                             assert!(res < 1e-12, "{what}: residual {res:e} ({r:?})");
                         }
-                        // Left open (docs/robustness.md): the group velocity
-                        // is NaN for q̃ ≤ 1e-300 (0/0 in the derivative of the underflowed root)
-                        // and at the critical point (3, 1/27), where the two roots merge.
-                        if let Some(v) = value_or_named(p.group_velocity(q), &names, true, &what)
-                            && q > 1e-290
-                            && (q, k) != planar::critical_point()
-                        {
-                            assert!(finite(v), "{what}: v_g = {v}");
+                        // The group velocity: finite (the Rayleigh limit down to the smallest
+                        // q̃), infinite only at a band edge (ω̃ = 0), never NaN; at the critical
+                        // point's double root, a typed error naming q_gamma.
+                        if let Some(v) = value_or_named(p.group_velocity(q), &names, true, &what) {
+                            assert!(!v.re.is_nan() && !v.im.is_nan(), "{what}: v_g = {v}");
+                            assert!(finite(v) || r.omega2 == 0.0, "{what}: v_g = {v}");
                         }
                     }
                     None => errors += 1,
