@@ -60,7 +60,14 @@ pub fn ellipsoid_area<T: Scalar>(stretch: T) -> T {
 /// ```
 pub fn ellipsoid_bending<T: Scalar>(stretch: T) -> T {
     let s = -stretch.powf_m1(3.0);
-    let h = s.map(sp::atanh_sqrt_ratio, sp::atanh_sqrt_ratio_taylor);
+    let mut h = s.map(sp::atanh_sqrt_ratio, sp::atanh_sqrt_ratio_taylor);
+    let sv = s.value();
+    if stretch.value() < 0.1 {
+        // A flat pancake (Λ³ < 10⁻³): 1 − s = Λ³ is known exactly here but not from the rounded
+        // s, which reaches 1 (artanh 1 = ∞) once Λ³ < ε: artanh u = ln(1 + u) − ½ ln Λ³, u = √s.
+        let u = sv.sqrt();
+        h = h.with_value((u.ln_1p() - 1.5 * stretch.value().ln()) / u);
+    }
     (stretch.powf(-3.0) * 2.0 + stretch.powf(3.0) * h * 3.0 + 7.0) * (2.0 * PI / 3.0)
 }
 
@@ -96,9 +103,13 @@ pub struct Landau {
     pub h: f64,
 }
 
+/// The allowed stress-free stretch λ₀: the energy at λ from 10⁻³ to 10³ is finite over it (at
+/// λ₀ = 10⁻¹⁵⁰ the ellipsoid's Λ⁻³ overflows and the energy was NaN).
+pub const LAMBDA0_RANGE: (f64, f64) = (1e-6, 1e6);
+
 impl<M: StrainEnergy> Ellipsoid<M> {
-    /// Checks all parameters: `kappa_r` $\ge 0$, `gamma_r` finite, `lambda0` $> 0$ finite, and
-    /// the material's own.
+    /// Checks all parameters: `kappa_r` $\ge 0$, `gamma_r` finite, `lambda0` in
+    /// [`LAMBDA0_RANGE`], and the material's own.
     pub fn validate(&self) -> Result<(), Error> {
         check_range(
             "kappa_r",
@@ -117,9 +128,9 @@ impl<M: StrainEnergy> Ellipsoid<M> {
         check_range(
             "lambda0",
             self.lambda0,
-            f64::MIN_POSITIVE,
-            f64::MAX,
-            "0 < lambda0 < infinity",
+            LAMBDA0_RANGE.0,
+            LAMBDA0_RANGE.1,
+            "1e-6 <= lambda0 <= 1e6 (beyond, the shape functions leave double precision)",
         )?;
         self.material.validate()
     }

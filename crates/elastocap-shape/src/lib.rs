@@ -35,7 +35,8 @@ pub use critical::{
 };
 pub use cylinder::{Cone, CylinderConvention, cylinder_stretch};
 pub use ellipsoid::{
-    Ellipsoid, GentEllipsoid, Landau, MooneyRivlinEllipsoid, ellipsoid_area, ellipsoid_bending,
+    Ellipsoid, GentEllipsoid, LAMBDA0_RANGE, Landau, MooneyRivlinEllipsoid, ellipsoid_area,
+    ellipsoid_bending,
 };
 pub use error::Error;
 pub use material::{Gent, MooneyRivlin, NeoHookean, StrainEnergy, UniaxialStretch};

@@ -118,6 +118,48 @@ fn derivative_is_the_difference_quotient_from_1e_minus_3_to_1e3() {
     }
 }
 
+/// Over the whole allowed λ₀ range the energy is finite at every λ from 10⁻³ to 10³ (a pancake
+/// of Λ = λλ₀ = 10⁻⁹ had an infinite bending energy once Λ³ < ε, and λ₀ ≤ 10⁻¹⁵⁰ or ≥ 10¹⁵⁰ gave
+/// NaN: now outside the range, an error naming lambda0), and the flat-pancake bending keeps its
+/// asymptote F_bend/κ → (2π/3)(2/Λ³ + 7) + O(Λ³ ln Λ).
+#[test]
+fn every_allowed_lambda0_gives_finite_energies() {
+    let (lo, hi) = elastocap_shape::LAMBDA0_RANGE;
+    for l0 in [lo, 1e-3, 0.5, 1.0, 2.0, 1e3, hi] {
+        let e = MooneyRivlinEllipsoid {
+            alpha: 0.4,
+            kappa_r: 0.3,
+            gamma_r: -2.0,
+            lambda0: l0,
+        };
+        e.validate().unwrap();
+        for l in [1e-3, 0.1, 1.0, 1.3, 10.0, 1e3] {
+            let f = e.energy(l);
+            assert!(f.is_finite(), "λ₀ = {l0}, λ = {l}: F = {f}");
+        }
+    }
+    for l0 in [lo / 2.0, hi * 2.0, 1e-150, 1e150] {
+        let e = MooneyRivlinEllipsoid {
+            alpha: 0.4,
+            kappa_r: 0.3,
+            gamma_r: -2.0,
+            lambda0: l0,
+        };
+        assert!(matches!(
+            e.validate(),
+            Err(Error::InvalidParameter {
+                name: "lambda0",
+                ..
+            })
+        ));
+    }
+    for big in [1e-9f64, 1e-12, 1e-30] {
+        let b = elastocap_shape::ellipsoid_bending(big);
+        let asym = 2.0 * std::f64::consts::PI / 3.0 * (2.0 / big.powi(3) + 7.0);
+        assert!((b / asym - 1.0).abs() < 1e-14, "Λ = {big}: {b} vs {asym}");
+    }
+}
+
 /// Hostile arguments: a finite answer or an error naming the argument.
 #[test]
 fn hostile_arguments_are_values_or_named_errors() {
@@ -166,16 +208,8 @@ fn hostile_arguments_are_values_or_named_errors() {
             ("lambda0", MooneyRivlinEllipsoid { lambda0: v, ..base }),
         ] {
             if named(e.validate(), field) {
-                // Valid parameters: a finite energy at λ = 1.3. Left open (docs/robustness.md):
-                // λ₀ ≤ 1e-300 and ≥ 1e300 are accepted and give NaN (pinned here).
+                // Valid parameters: a finite energy at λ = 1.3.
                 let f = e.energy(1.3);
-                if field == "lambda0" && !(1e-290..=1e290).contains(&v) {
-                    assert!(
-                        f.is_nan(),
-                        "{field} = {v}: F(1.3) = {f} (fixed? update the doc)"
-                    );
-                    continue;
-                }
                 // Huge κ̃_R or γ̃_R: the documented overflow to ±∞, never NaN.
                 if v.abs() >= 1e300 {
                     assert!(!f.is_nan(), "{field} = {v}: F(1.3) = {f}");
