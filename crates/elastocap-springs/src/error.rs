@@ -29,6 +29,16 @@ pub enum Error {
         /// What failed.
         what: String,
     },
+    /// A computation would need more memory than its budget (checked before allocating).
+    #[error("{what} needs {bytes} bytes, more than the limit of {limit} bytes")]
+    TooLarge {
+        /// What would be allocated.
+        what: String,
+        /// Bytes it needs.
+        bytes: u64,
+        /// The budget.
+        limit: u64,
+    },
     /// A least-squares fit has no (unique) answer, e.g. a quadric that is not an ellipsoid.
     #[error("fit failed: {what}")]
     Fit {

@@ -53,6 +53,12 @@ pub struct NewtonOptions {
     /// `true`); see [`SolveReport::lowest_eigenvalue`] and [`Newton`]. Costs one extra Hessian
     /// evaluation, one or more factorisations and up to 30 triangular solves.
     pub lowest_eigenvalue: bool,
+    /// Most bytes the Cholesky factor and its workspace may take: [`Newton::new`] computes the
+    /// factor's size from the symbolic analysis and refuses a larger one with
+    /// [`Error::TooLarge`] before any numeric storage is allocated. `None` (the default): the
+    /// memory the system reports available (`MemAvailable` of `/proc/meminfo` on Linux; no
+    /// limit where it cannot be read).
+    pub max_factor_bytes: Option<u64>,
 }
 
 impl Default for NewtonOptions {
@@ -62,6 +68,7 @@ impl Default for NewtonOptions {
             max_iterations: 200,
             fixed: Vec::new(),
             lowest_eigenvalue: true,
+            max_factor_bytes: None,
         }
     }
 }
@@ -153,8 +160,16 @@ struct Factor {
     mem: MemBuffer,
 }
 
+/// `MemAvailable` of `/proc/meminfo`, in bytes (Linux; `None` elsewhere or when unreadable).
+fn available_memory() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    kib.checked_mul(1024)
+}
+
 impl Factor {
-    fn new(p: &SparsePattern) -> Result<Self, Error> {
+    fn new(p: &SparsePattern, max_bytes: Option<u64>) -> Result<Self, Error> {
         let la = |what: String| Error::LinearAlgebra { what };
         // The reduced pattern is a valid sorted lower-triangle CSC matrix by construction, so
         // `new_checked` cannot panic.
@@ -170,6 +185,24 @@ impl Factor {
             symbolic.factorize_numeric_llt_scratch::<f64>(factor_par(p.n), Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
         ]);
+        // Checked before anything numeric is allocated: with overcommit a too-large
+        // reservation succeeds and the process is killed later, when the pages are touched.
+        let bytes = (symbolic.len_val() as u64)
+            .saturating_mul(std::mem::size_of::<f64>() as u64)
+            .saturating_add(req.size_bytes() as u64);
+        if let Some(limit) = max_bytes.or_else(available_memory)
+            && bytes > limit
+        {
+            return Err(Error::TooLarge {
+                what: format!(
+                    "the Cholesky factor of {} unknowns ({} entries, with its workspace)",
+                    p.n,
+                    symbolic.len_val()
+                ),
+                bytes,
+                limit,
+            });
+        }
         let mem = MemBuffer::try_new(req)
             .map_err(|_| la("out of memory for the factorisation workspace".into()))?;
         let mut l_values = Vec::new();
@@ -330,7 +363,7 @@ impl Newton {
         let reduced = Reduced::new(pattern, &free);
         let n = free.len();
         let factor = if n > 0 {
-            Some(Factor::new(&reduced.pattern)?)
+            Some(Factor::new(&reduced.pattern, opts.max_factor_bytes)?)
         } else {
             None
         };
@@ -898,6 +931,35 @@ mod tests {
     fn solve(obj: &impl Objective, o: NewtonOptions, x: &mut [f64]) -> SolveReport {
         let mut newton = Newton::new(obj, o).unwrap();
         newton.minimize(obj, x).unwrap()
+    }
+
+    /// A factor over its memory budget is a typed error from `Newton::new`, stating the bytes
+    /// it needs (the factor's entries × 8 plus the workspace), before any numeric storage; at
+    /// exactly that budget it is built.
+    #[test]
+    fn a_factor_over_its_memory_budget_is_refused_before_allocation() {
+        let obj = rosenbrock(200);
+        let o = |b| NewtonOptions {
+            max_factor_bytes: Some(b),
+            ..opts(1e-10)
+        };
+        let need = match Newton::new(&obj, o(1000)) {
+            Err(Error::TooLarge { bytes, limit, what }) => {
+                assert_eq!(limit, 1000);
+                assert!(what.contains("200 unknowns"), "{what}");
+                bytes
+            }
+            other => panic!("{other:?}"),
+        };
+        let nt = Newton::new(&obj, o(need)).unwrap();
+        assert!(need >= 8 * nt.factor_nnz() as u64 && nt.factor_nnz() >= 200);
+        assert!(matches!(
+            Newton::new(&obj, o(need - 1)),
+            Err(Error::TooLarge { .. })
+        ));
+        // The default budget (the memory the system reports available) admits it.
+        assert!(Newton::new(&obj, opts(1e-10)).is_ok());
+        assert!(available_memory().is_none_or(|m| m > need));
     }
 
     #[test]

@@ -584,6 +584,7 @@ impl Scene {
                 max_iterations: self.solver.max_iterations,
                 fixed: Vec::new(),
                 lowest_eigenvalue: self.solver.lowest_eigenvalue,
+                ..NewtonOptions::default()
             },
             ..d
         }
