@@ -351,6 +351,49 @@ pub struct LimitOptions {
     pub mu_gradient_tol: f64,
 }
 
+/// Vertices of the paper's ball (gmsh at size 0.2), which fix the paper mesh's edge.
+pub const PAPER_VERTICES: usize = 661;
+
+impl LimitOptions {
+    /// The edge of the paper's mesh: the ball of [`PAPER_VERTICES`] vertices
+    /// ([`elastocap_mesh::edge_for_vertices`]), where [`scaled_material`] is the paper's.
+    pub fn paper_edge() -> Result<f64, Error> {
+        Ok(elastocap_mesh::edge_for_vertices(
+            &elastocap_mesh::Solid::Ball { radius: 1.0 },
+            PAPER_VERTICES,
+        )?)
+    }
+
+    /// The study of the `continuum-limit` scene and the `springs.continuum_limit_gap`
+    /// regression at the given nominal edges: the paper's material scaled from the paper mesh's
+    /// edge, α_m = 0.4, seeds 1–3, k ∝ r₀² with the rest-angle bending reference (the rest mesh
+    /// bending-free), the sweep from λ_m = 1 to 0.3 in steps of 0.025 (a step that does not
+    /// converge halved at most twice), μ from spheroidal stretches of 1 % relaxed to 1e-10.
+    pub fn paper(edges: Vec<f64>) -> Result<Self, Error> {
+        let step = 0.025;
+        Ok(LimitOptions {
+            edges,
+            edge0: Self::paper_edge()?,
+            seeds: vec![1, 2, 3],
+            alpha_m: 0.4,
+            conventions: Conventions {
+                spring_constant: crate::SpringConstant::RestLengthSquared,
+                bending_reference: crate::BendingReference::Rest,
+                ..Default::default()
+            },
+            sweep: SweepOptions {
+                from: 1.0,
+                to: 0.3,
+                step,
+                min_step: step / 4.0,
+                ..Default::default()
+            },
+            mu_strain: 0.01,
+            mu_gradient_tol: 1e-10,
+        })
+    }
+}
+
 /// One (edge, seed) run of [`continuum_limit`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct LimitRun {

@@ -19,6 +19,7 @@ use elastocap_springs::spectrum::{
     sweep_with_spectrum, zero_crossing,
 };
 use elastocap_springs::sweep::{SweepOptions, sweep};
+use elastocap_springs::transition::{ContinuumLimit, LimitOptions, continuum_limit};
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};
 use std::sync::OnceLock;
 
@@ -207,6 +208,23 @@ fn compute_l2_threshold() -> Result<L2Threshold, String> {
     })
 }
 
+/// The continuum-limit study of the `continuum-limit` scene (`cargo xtask reproduce`) on its
+/// four coarser spacings: balls of nominal edge 0.35, 0.3, 0.25 and the paper mesh's edge,
+/// seeds 1–3, with [`LimitOptions::paper`] (k_m ∝ a³, B_m ∝ a⁻³ from the paper's values at the
+/// paper mesh's edge, κ_m = 2.5, α_m = 0.4), each swept to its first transition. The scene adds
+/// the edges 0.2 and 0.15 (ten times the cost).
+pub fn limit_study() -> Result<ContinuumLimit, String> {
+    static STUDY: OnceLock<Result<ContinuumLimit, String>> = OnceLock::new();
+    STUDY
+        .get_or_init(|| {
+            let e = |e: elastocap_springs::Error| e.to_string();
+            let edge0 = LimitOptions::paper_edge().map_err(e)?;
+            let opts = LimitOptions::paper(vec![0.35, 0.3, 0.25, edge0]).map_err(e)?;
+            continuum_limit(&opts, |_| ()).map_err(e)
+        })
+        .clone()
+}
+
 pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
     vec![
         ("springs.kappa_r_estimate", || {
@@ -284,6 +302,13 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
                 return Err("a finite-stretch relaxation did not converge".into());
             }
             Ok(n.alpha)
+        }),
+        ("springs.continuum_limit_gap", || {
+            // Extrapolated transition minus the l = 2 threshold with the lattice κ = √3κ_m/2
+            // (the bent caps measure 2.28 against its 2.165).
+            limit_study()?
+                .gap_to_l2_threshold(elastocap_springs::continuum::lattice_kappa(2.5))
+                .ok_or_else(|| "fewer than three transitions to extrapolate".to_string())
         }),
         ("springs.fitted_kappa_r", || {
             let lm = fold_lambda_m()?;

@@ -13,10 +13,8 @@
 use super::{BodyRun, MU_STRAIN, conventions, conventions_json};
 use crate::ctx::Ctx;
 use crate::plot::{self, Axis, Chart, Legend, Series, color};
-use elastocap_mesh::{Solid, edge_for_vertices};
 use elastocap_shape::critical_point;
 use elastocap_springs::continuum::{lattice_kappa, paper_kappa};
-use elastocap_springs::sweep::SweepOptions;
 use elastocap_springs::transition::{GAMMA_C2, LimitOptions, continuum_limit as study};
 use serde::Serialize;
 use serde_json::json;
@@ -53,22 +51,25 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
 }
 
 pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
-    let edge0 = edge_for_vertices(&Solid::Ball { radius: 1.0 }, super::VERTICES)?;
-    let (edges, seeds, step): (Vec<f64>, Vec<u64>, f64) = if ctx.quick {
-        (vec![0.55, 0.5, 0.45], vec![1, 2], 0.1)
-    } else {
-        (vec![0.35, 0.3, 0.25, edge0], vec![1, 2, 3], 0.025)
-    };
-    let opts = SweepOptions {
-        from: 1.0,
-        to: 0.3,
-        step,
-        // A step that does not converge is halved twice, not four times: past the cube's
-        // transition every relaxation fails, each failing one costs the full iteration budget.
-        min_step: step / 4.0,
-        ..Default::default()
-    };
+    let edge0 = LimitOptions::paper_edge()?;
+    // The full run: the regression's four spacings (springs.continuum_limit_gap) and two finer
+    // ones; --quick: three coarse meshes, two seeds, 0.1 steps.
+    let mut lo = LimitOptions::paper(vec![0.35, 0.3, 0.25, edge0, 0.2, 0.15])?;
+    if ctx.quick {
+        lo.edges = vec![0.55, 0.5, 0.45];
+        lo.seeds = vec![1, 2];
+        lo.sweep.step = 0.1;
+        lo.sweep.min_step = 0.1 / 4.0;
+    }
+    lo.alpha_m = ALPHA_M;
+    lo.mu_strain = MU_STRAIN;
     let c = conventions();
+    anyhow::ensure!(
+        lo.conventions == c,
+        "the study's conventions differ from the scenes'"
+    );
+    let (edges, seeds) = (lo.edges.clone(), lo.seeds.clone());
+    let opts = lo.sweep.clone();
     ctx.param("edges", &edges);
     ctx.param("paper_edge", edge0);
     ctx.param("seeds", &seeds);
@@ -80,21 +81,11 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
     ctx.param("conventions", conventions_json(&c));
     ctx.param(
         "sweep",
-        json!({"from": opts.from, "to": opts.to, "step": opts.step,
+        json!({"from": opts.from, "to": opts.to, "step": opts.step, "min_step": opts.min_step,
                "gradient_tol": opts.newton.gradient_tol,
                "stop": "two accepted steps past the first |strain| > 0.25, or two consecutive unconverged relaxations"}),
     );
     let t0 = Instant::now();
-    let lo = LimitOptions {
-        edges: edges.clone(),
-        edge0,
-        seeds: seeds.clone(),
-        alpha_m: ALPHA_M,
-        conventions: c,
-        sweep: opts.clone(),
-        mu_strain: MU_STRAIN,
-        mu_gradient_tol: 1e-10,
-    };
     let pb = ctx.progress((edges.len() * seeds.len()) as u64, "sweeps");
     let limit = study(&lo, |_| pb.inc(1))?;
     pb.finish_and_clear();
