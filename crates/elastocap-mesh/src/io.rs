@@ -232,7 +232,80 @@ impl TetMesh {
             &["surface", "radius_ratio"],
         )?;
         let topo = self.topology()?;
-        let quality = self.quality();
+        self.write_vtu_at(path, &topo, None, point_data, cell_data)
+    }
+
+    /// [`TetMesh::write_vtu_with`] for the mesh deformed to `positions` (one per vertex): the
+    /// boundary and surface flags come from this (undeformed, valid) mesh's topology, so a
+    /// deformed state with inverted or degenerate cells is written too — the state a user most
+    /// needs to look at. `radius_ratio` is that of the deformed cells (unsigned: mark inverted
+    /// cells with a cell array of your own, e.g. the signed volume ratio).
+    ///
+    /// # Errors
+    /// As [`TetMesh::write_vtu_with`], and [`Error::InvalidParameter`] named `positions` when
+    /// it does not hold one finite point per vertex (`value` is its length).
+    ///
+    /// ```
+    /// let m = elastocap_mesh::ball(1.0, 0.5, 1).unwrap();
+    /// // Flip one vertex through the centre: cells invert, the file is still written.
+    /// let mut x = m.vertices.clone();
+    /// x[0] = [-x[0][0], -x[0][1], -x[0][2]];
+    /// let path = std::env::temp_dir().join("elastocap-doctest-ball-deformed.vtu");
+    /// m.write_vtu_deformed(&path, &x, &[], &[]).unwrap();
+    /// // ParaView and meshio read it; this crate's reader refuses the inverted cells.
+    /// assert!(elastocap_mesh::TetMesh::read_vtu(&path).is_err());
+    /// ```
+    pub fn write_vtu_deformed(
+        &self,
+        path: impl AsRef<Path>,
+        positions: &[[f64; 3]],
+        point_data: &[(&str, &[f64])],
+        cell_data: &[(&str, &[f64])],
+    ) -> Result<(), Error> {
+        let path = path.as_ref();
+        if positions.len() != self.vertices.len()
+            || positions.iter().flatten().any(|v| !v.is_finite())
+        {
+            return Err(Error::InvalidParameter {
+                name: "positions",
+                value: positions.len() as f64,
+                allowed: "one finite point per vertex of the mesh",
+            });
+        }
+        check_data(
+            "point_data",
+            point_data,
+            self.vertices.len(),
+            "one value per vertex",
+            &["boundary"],
+        )?;
+        check_data(
+            "cell_data",
+            cell_data,
+            self.tets.len(),
+            "one value per tetrahedron",
+            &["surface", "radius_ratio"],
+        )?;
+        let topo = self.topology()?;
+        self.write_vtu_at(path, &topo, Some(positions), point_data, cell_data)
+    }
+
+    /// The VTU writer: `topo` of this mesh, points `positions` (this mesh's own when `None`);
+    /// arrays already checked.
+    fn write_vtu_at(
+        &self,
+        path: &Path,
+        topo: &crate::Topology,
+        positions: Option<&[[f64; 3]]>,
+        point_data: &[(&str, &[f64])],
+        cell_data: &[(&str, &[f64])],
+    ) -> Result<(), Error> {
+        let deformed = positions.map(|p| TetMesh {
+            vertices: p.to_vec(),
+            tets: self.tets.clone(),
+        });
+        let at = deformed.as_ref().unwrap_or(self);
+        let quality = at.quality();
         let mut cell_surface = vec![0u8; self.tets.len()];
         for &t in &topo.surface_triangle_tet {
             cell_surface[t] = 1;
@@ -272,7 +345,7 @@ impl TetMesh {
         push_arrays(&mut s, cell_data);
         s.push_str("      </CellData>\n");
         s.push_str("      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-        for p in &self.vertices {
+        for p in &at.vertices {
             let _ = writeln!(s, "{} {} {}", p[0], p[1], p[2]);
         }
         s.push_str("        </DataArray>\n      </Points>\n      <Cells>\n");
@@ -761,6 +834,66 @@ mod tests {
         m.write_vtu(&a).unwrap();
         m.write_vtu_with(&b, &[], &[]).unwrap();
         assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    }
+
+    /// A deformed state with inverted cells is written with the rest mesh's surface flags and
+    /// its own points; the same
+    /// positions through `write_vtu_with` on a mesh built from them are refused (its topology
+    /// check), which is why the deformed writer exists.
+    #[test]
+    fn a_deformed_state_with_inverted_cells_is_written() {
+        let m = crate::ball(1.0, 0.5, 2).unwrap();
+        let inner = (0..m.vertices.len())
+            .min_by(|&a, &b| {
+                let r = |i: usize| m.vertices[i].iter().map(|v| v * v).sum::<f64>();
+                r(a).total_cmp(&r(b))
+            })
+            .unwrap();
+        let mut x = m.vertices.clone();
+        // The most central vertex pushed far outside: every cell around it inverts.
+        x[inner] = [3.0, 0.0, 0.0];
+        let bad = TetMesh {
+            vertices: x.clone(),
+            tets: m.tets.clone(),
+        };
+        assert!(bad.validate().is_err());
+        let p = tmp("deformed-inverted.vtu");
+        assert!(bad.write_vtu(&p).is_err());
+        m.write_vtu_deformed(&p, &x, &[], &[]).unwrap();
+        // The reader validates, so it refuses the inverted cells; the points are the deformed
+        // ones, in order.
+        assert!(matches!(
+            TetMesh::read_vtu(&p),
+            Err(Error::InvalidMesh { .. })
+        ));
+        let text = std::fs::read_to_string(&p).unwrap();
+        let pts = &text[text.find("<Points>").unwrap()..text.find("</Points>").unwrap()];
+        let lines: Vec<&str> = pts.lines().skip(2).take(x.len()).collect();
+        for (l, q) in lines.iter().zip(&x) {
+            assert_eq!(*l, format!("{} {} {}", q[0], q[1], q[2]));
+        }
+        let flags_rest = {
+            let q = tmp("deformed-rest.vtu");
+            m.write_vtu(&q).unwrap();
+            let t = std::fs::read_to_string(&q).unwrap();
+            t[..t.find("</PointData>").unwrap()].to_string()
+        };
+        assert_eq!(&text[..text.find("</PointData>").unwrap()], flags_rest);
+        let inverted = (0..bad.tets.len())
+            .filter(|&t| bad.tet_volume(t) <= 0.0)
+            .count();
+        assert!(inverted > 0);
+        let short = vec![[0.0; 3]; 2];
+        assert!(matches!(
+            m.write_vtu_deformed(&p, &short, &[], &[]),
+            Err(Error::InvalidParameter {
+                name: "positions",
+                ..
+            })
+        ));
+        let mut nan = x.clone();
+        nan[1][2] = f64::NAN;
+        assert!(m.write_vtu_deformed(&p, &nan, &[], &[]).is_err());
     }
 
     #[test]

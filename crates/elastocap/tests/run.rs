@@ -486,3 +486,52 @@ fn meshio_reads_the_step_vtu() {
         "{sum} vs {total}"
     );
 }
+
+/// A step whose relaxed state has inverted cells still gets its VTU (written on the rest
+/// mesh's topology): meshio reads it, and the cells whose `volume_ratio` is ≤ 0 are exactly as
+/// many as the step's `inverted_cells` in series.csv. Without a volume penalty (b_m = 0) the
+/// 53-vertex ball inverts cells from λ_m = 0.7 on.
+#[test]
+fn steps_with_inverted_cells_get_their_vtu() {
+    let s = Scratch::new("inverted-vtu");
+    s.write(
+        "scene.json",
+        r#"{
+  "mesh": {"ball": {"radius": 1, "edge": 0.6, "seed": 2}},
+  "material": {"k_m": 0.013, "alpha_m": 0.0, "kappa_m": 0, "b_m": 0},
+  "activity": {"lambda_m": {"from": 1, "to": 0.5, "step": 0.1}}
+}"#,
+    );
+    let (code, _, stderr) = run_in(&s.0, &["run", "scene.json", "--out", "o"]);
+    assert_eq!(code, 0, "{stderr}");
+    let (header, rows) = read_csv(&s.path("o/series.csv"));
+    let inv = col(&header, "inverted_cells");
+    let with_inverted: Vec<usize> = (0..rows.len())
+        .filter(|&i| num(&rows[i][inv]) > 0.0)
+        .collect();
+    assert!(!with_inverted.is_empty(), "the scene must invert cells");
+    let script = "import json, sys, meshio\n\
+                  m = meshio.read(sys.argv[1])\n\
+                  v = m.cell_data['volume_ratio'][0]\n\
+                  print(json.dumps({'cells': len(m.cells[0].data), 'nonpositive': int((v <= 0).sum())}))\n";
+    for i in 0..rows.len() {
+        let vtu = s.path(&format!("o/step_{i:04}.vtu"));
+        assert!(vtu.exists(), "step {i} has no VTU");
+        let out = Command::new("python3")
+            .args(["-c", script, vtu.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "meshio failed on step {i}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let got: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(got["cells"], 159);
+        assert_eq!(
+            got["nonpositive"].as_f64().unwrap(),
+            num(&rows[i][inv]),
+            "step {i}"
+        );
+    }
+}

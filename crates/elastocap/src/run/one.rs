@@ -322,8 +322,8 @@ impl Snapshots {
         })
     }
 
-    /// Writes `dir/step_NNNN.vtu` (through a temporary file); `None` (and a note) when the
-    /// deformed mesh has inverted cells, which the VTU writer's topology check rejects.
+    /// Writes `dir/step_NNNN.vtu` (through a temporary file), inverted cells included; `None`
+    /// (and a note) only when the positions are not finite or the rest mesh itself is invalid.
     fn write(&mut self, dir: &Path, rec: &StepRecord, x: &[f64]) -> anyhow::Result<Option<String>> {
         self.shadow.set_lambda_m(rec.lambda_m)?;
         let energy = self.shadow.cell_energies(x)?;
@@ -336,16 +336,21 @@ impl Snapshots {
             .collect();
         let rest = self.shadow.rest_positions();
         let mut displacement = Vec::with_capacity(self.mesh.vertices.len());
-        for (i, p) in self.mesh.vertices.iter_mut().enumerate() {
-            *p = [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
+        let mut positions = Vec::with_capacity(self.mesh.vertices.len());
+        for i in 0..self.mesh.vertices.len() {
+            let p = [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
             let d: f64 = (0..3).map(|k| (p[k] - rest[3 * i + k]).powi(2)).sum();
             displacement.push(d.sqrt());
+            positions.push(p);
         }
         let name = format!("step_{:04}.vtu", rec.index);
         let path = dir.join(&name);
         let tmp = atomic::tmp_path(&path);
-        match self.mesh.write_vtu_with(
+        // The rest mesh's topology: a state with inverted cells is written too (volume_ratio
+        // ≤ 0 marks them).
+        match self.mesh.write_vtu_deformed(
             &tmp,
+            &positions,
             &[("displacement", &displacement)],
             &[("energy", &energy), ("volume_ratio", &volume_ratio)],
         ) {
@@ -353,10 +358,12 @@ impl Snapshots {
                 atomic::rename(&tmp, &path)?;
                 Ok(Some(name))
             }
-            Err(elastocap_mesh::Error::InvalidMesh { what }) => {
-                self.skipped.push(format!(
-                    "{name} not written: deformed mesh invalid ({what})"
-                ));
+            Err(
+                e @ (elastocap_mesh::Error::InvalidMesh { .. }
+                | elastocap_mesh::Error::InvalidParameter { .. }),
+            ) => {
+                self.skipped
+                    .push(format!("{name} not written: deformed mesh invalid ({e})"));
                 Ok(None)
             }
             Err(e) => Err(anyhow::Error::new(e).context(format!("writing {}", path.display()))),
