@@ -514,7 +514,7 @@ fn steps_with_inverted_cells_get_their_vtu() {
                   m = meshio.read(sys.argv[1])\n\
                   v = m.cell_data['volume_ratio'][0]\n\
                   print(json.dumps({'cells': len(m.cells[0].data), 'nonpositive': int((v <= 0).sum())}))\n";
-    for i in 0..rows.len() {
+    for (i, row) in rows.iter().enumerate() {
         let vtu = s.path(&format!("o/step_{i:04}.vtu"));
         assert!(vtu.exists(), "step {i} has no VTU");
         let out = Command::new("python3")
@@ -530,7 +530,7 @@ fn steps_with_inverted_cells_get_their_vtu() {
         assert_eq!(got["cells"], 159);
         assert_eq!(
             got["nonpositive"].as_f64().unwrap(),
-            num(&rows[i][inv]),
+            num(&row[inv]),
             "step {i}"
         );
     }
