@@ -193,8 +193,20 @@ impl StrainEnergy for Gent {
         if self.beta <= 0.0 {
             return (0.0, f64::INFINITY);
         }
-        // Roots of λ³ − (3 + 1/β)λ + 2 = 0 on either side of λ = 1: β(I₁ − 3) = 1.
-        let g = |l: f64| (l - 1.0) * (l - 1.0) * (l + 2.0) / l - 1.0 / self.beta;
+        // Roots of λ³ − (3 + 1/β)λ + 2 = 0 on either side of λ = 1: β(I₁ − 3) = 1, with
+        // I₁ − 3 = (λ − 1)²(λ + 2)/λ. Formed as β times it, grouped so that nothing overflows
+        // for any β > 0 (1/β is ∞ below 5.6e-309; the edges are then ≈ 2β and ≈ β^{-1/2}).
+        // For β ≥ 1 the plain form I₁ − 3 − 1/β cannot overflow either (and β(I₁ − 3) could).
+        let beta = self.beta;
+        let g = |l: f64| {
+            if beta >= 1.0 {
+                (l - 1.0) * (l - 1.0) * (l + 2.0) / l - 1.0 / beta
+            } else if l < 1.0 {
+                (beta / l) * (l + 2.0) * ((l - 1.0) * (l - 1.0)) - 1.0
+            } else {
+                (beta * (l - 1.0)) * (l - 1.0) * ((l + 2.0) / l) - 1.0
+            }
+        };
         // g is monotone on each side of λ = 1 and changes sign on the brackets below; full
         // double precision (the domain edge is where the energy becomes +∞). The loops below
         // guarantee the sign change, so Brent cannot fail; the midpoint is only a formal fallback.
@@ -205,10 +217,12 @@ impl StrainEnergy for Gent {
             hi *= 2.0;
         }
         let mut lo = 0.5;
-        while g(lo) < 0.0 {
+        while g(lo) < 0.0 && lo > 0.0 {
             lo *= 0.5;
         }
-        (root(lo, 1.0), root(1.0, hi))
+        // Each edge lies within a factor 2 of where its doubling loop stopped: Brent on that
+        // bracket, not on [lo, 1] (from 1e-300 to 1 it would exhaust its steps bisecting).
+        (root(lo, (2.0 * lo).min(1.0)), root((0.5 * hi).max(1.0), hi))
     }
 }
 

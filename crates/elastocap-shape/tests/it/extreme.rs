@@ -22,7 +22,6 @@ fn i1_minus_3(l: f64) -> f64 {
 /// 1e-8 to `f64::MAX`.
 #[test]
 fn gent_domain_edges_are_the_roots_of_beta_i1_minus_3_equal_1() {
-    // Left open (docs/robustness.md): for β ≤ 1e-300 the lower edge is wrong (0.5 at β = 5e-324).
     for beta in [1e-8, 1e-3, 0.1, 0.5, 1.0, 10.0, 1e8, 1e300, f64::MAX] {
         let g = Gent { beta };
         g.validate().unwrap();
@@ -157,6 +156,28 @@ fn every_allowed_lambda0_gives_finite_energies() {
         let b = elastocap_shape::ellipsoid_bending(big);
         let asym = 2.0 * std::f64::consts::PI / 3.0 * (2.0 / big.powi(3) + 7.0);
         assert!((b / asym - 1.0).abs() < 1e-14, "Λ = {big}: {b} vs {asym}");
+    }
+}
+
+/// For β down to the smallest subnormal the Gent domain edges keep their asymptotes: the lower
+/// edge λ = 2β/(1 + 3β) + O(β²) (from 2/λ − 3 ≈ 1/β) and the upper one λ ≈ β^{-1/2}(1 + O(β^{1/2}))
+/// (it was 0.5 at β = 5e-324, where 1/β = ∞).
+#[test]
+fn gent_domain_edges_for_vanishing_beta() {
+    for beta in [1e-200, 1e-300, 1e-310, 5e-324] {
+        let (lo, hi) = Gent { beta }.stretch_domain();
+        let want_lo = 2.0 * beta / (1.0 + 3.0 * beta);
+        // A subnormal β carries few bits: compare within its own resolution.
+        let tol = (1e-12 * want_lo).max(2.0 * 5e-324);
+        assert!(
+            (lo - want_lo).abs() <= tol,
+            "β = {beta}: lower edge {lo}, want {want_lo}"
+        );
+        let want_hi = beta.powf(-0.5);
+        assert!(
+            (hi / want_hi - 1.0).abs() < 1e-6,
+            "β = {beta}: upper edge {hi}, want ≈ {want_hi}"
+        );
     }
 }
 
