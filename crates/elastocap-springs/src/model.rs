@@ -15,14 +15,15 @@ use elastocap_mesh::{TetMesh, Topology};
 /// α_m ∈ {0, 0.3, 0.4} on a ball of radius 1 with mesh size 0.2 ([`Material::paper`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
-    /// Spring constant k_m (> 0), in energy units (the spatial unit is the ball radius R).
+    /// Spring constant k_m (0 < k_m ≤ 1e100), in energy units (the spatial unit is the ball
+    /// radius R).
     pub k_m: f64,
     /// Mooney–Rivlin nonlinearity α_m ∈ [0, 1] of the bulk springs (the surface springs keep
     /// α = 0, as the paper says).
     pub alpha_m: f64,
-    /// Bending constant κ_m ≥ 0 of Eq. DiscreteBending; 0 leaves the bending term out.
+    /// Bending constant κ_m ∈ [0, 1e100] of Eq. DiscreteBending; 0 leaves the bending term out.
     pub kappa_m: f64,
-    /// Volume penalty B_m ≥ 0 of Eq. VolumeConstraint; 0 leaves the term out.
+    /// Volume penalty B_m ∈ [0, 1e100] of Eq. VolumeConstraint; 0 leaves the term out.
     pub b_m: f64,
 }
 
@@ -46,17 +47,19 @@ impl Material {
                 allowed,
             })
         };
-        if !(self.k_m > 0.0 && self.k_m.is_finite()) {
-            return bad("k_m", self.k_m, "a finite number > 0");
+        // Above 1e100 the energy of a mesh (up to ~10⁶ terms of order k_m, κ_m or B_m) and its
+        // force differences leave double precision (at f64::MAX, ∞ − ∞ = NaN forces).
+        if !(self.k_m > 0.0 && self.k_m <= MATERIAL_MAX) {
+            return bad("k_m", self.k_m, "0 < k_m <= 1e100");
         }
         if !(0.0..=1.0).contains(&self.alpha_m) {
             return bad("alpha_m", self.alpha_m, "0 <= alpha_m <= 1");
         }
-        if !(self.kappa_m >= 0.0 && self.kappa_m.is_finite()) {
-            return bad("kappa_m", self.kappa_m, "a finite number >= 0");
+        if !(0.0..=MATERIAL_MAX).contains(&self.kappa_m) {
+            return bad("kappa_m", self.kappa_m, "0 <= kappa_m <= 1e100");
         }
-        if !(self.b_m >= 0.0 && self.b_m.is_finite()) {
-            return bad("b_m", self.b_m, "a finite number >= 0");
+        if !(0.0..=MATERIAL_MAX).contains(&self.b_m) {
+            return bad("b_m", self.b_m, "0 <= b_m <= 1e100");
         }
         Ok(())
     }
@@ -828,15 +831,24 @@ impl Model {
     }
 }
 
+/// Largest allowed k_m, κ_m and B_m.
+pub(crate) const MATERIAL_MAX: f64 = 1e100;
+
 /// Largest allowed activity λ_m.
 pub(crate) const LAMBDA_M_MAX: f64 = 1.5;
+/// Smallest allowed activity λ_m: the surface springs' rest length is r/λ_m, and below this
+/// their forces, which grow as λ_m⁻², leave double precision on a mesh of unit size (at
+/// λ_m = 5e-324 the rest length was infinite and the gradient NaN).
+pub(crate) const LAMBDA_M_MIN: f64 = 1e-3;
+/// The allowed range in words.
+pub(crate) const LAMBDA_M_ALLOWED: &str = "1e-3 <= lambda_m <= 1.5";
 
 fn check_lambda_m(lambda_m: f64) -> Result<(), Error> {
-    if !(lambda_m > 0.0 && lambda_m <= LAMBDA_M_MAX) {
+    if !(LAMBDA_M_MIN..=LAMBDA_M_MAX).contains(&lambda_m) {
         return Err(Error::InvalidParameter {
             name: "lambda_m",
             value: lambda_m,
-            allowed: "0 < lambda_m <= 1.5",
+            allowed: LAMBDA_M_ALLOWED,
         });
     }
     Ok(())

@@ -81,8 +81,8 @@ impl SweepOptions {
             })
         };
         for (name, v) in [("lambda_m.from", self.from), ("lambda_m.to", self.to)] {
-            if !(v > 0.0 && v <= 1.5) {
-                return bad(name, v, "0 < lambda_m <= 1.5");
+            if !(crate::model::LAMBDA_M_MIN..=crate::model::LAMBDA_M_MAX).contains(&v) {
+                return bad(name, v, crate::model::LAMBDA_M_ALLOWED);
             }
         }
         if !(self.step > 0.0 && self.step.is_finite()) {
@@ -248,7 +248,7 @@ fn branch_tangent(
 ) -> Result<Option<Vec<f64>>, Error> {
     let eps = 1e-6;
     let (lo, hi) = (
-        (lam - eps).max(f64::MIN_POSITIVE),
+        (lam - eps).max(crate::model::LAMBDA_M_MIN),
         (lam + eps).min(crate::model::LAMBDA_M_MAX),
     );
     let mut g_hi = vec![0.0; x.len()];

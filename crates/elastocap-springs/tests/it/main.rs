@@ -3,6 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // a failed unwrap is a failed test
 
 mod determinism;
+mod hostile;
 mod model;
 mod stiff;
 mod sweep;
