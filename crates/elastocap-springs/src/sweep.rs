@@ -21,6 +21,7 @@ use crate::continuum::model_surface_stress;
 use crate::fit::{EllipsoidFit, fit_ellipsoid};
 use crate::model::{Model, TermEnergies};
 use crate::solve::{Newton, NewtonOptions, SolveReport};
+use std::ops::ControlFlow;
 
 /// Settings of a sweep.
 #[derive(Clone, Debug, PartialEq)]
@@ -310,23 +311,65 @@ pub fn sweep_from(
     start: SweepStart,
     mut on_step: impl FnMut(&StepRecord, &[f64]) -> Result<(), Error>,
 ) -> Result<Vec<StepRecord>, Error> {
+    sweep_with(model, x, opts, start, |r, x| {
+        on_step(r, x).map(|()| ControlFlow::Continue(()))
+    })
+}
+
+/// [`sweep_from`] with a callback in the caller's own error type `E` (any type that a
+/// [`crate::Error`] converts into, e.g. `anyhow::Error` or an application's enum) that can
+/// also end the sweep: `Ok(ControlFlow::Break(()))` stops after recording that step, without
+/// an error (a sweep "to the first transition", say); `Err(e)` stops with `e`. The crate's own
+/// errors arrive as `E` too.
+///
+/// ```
+/// use std::ops::ControlFlow;
+/// use elastocap_springs::sweep::{SweepOptions, SweepStart, sweep_with};
+/// use elastocap_springs::{Material, Model};
+/// let mesh = elastocap_mesh::ball(1.0, 0.6, 1).unwrap();
+/// let mut m = Model::new(&mesh, Material::paper(0.4), Default::default(), 1.0).unwrap();
+/// let mut x = m.rest_positions().to_vec();
+/// let opts = SweepOptions { step: 0.1, ..Default::default() };
+/// // The caller's error type: the crate's errors and its own.
+/// #[derive(Debug)]
+/// enum AppError { Springs(elastocap_springs::Error), Unconverged(f64) }
+/// impl From<elastocap_springs::Error> for AppError {
+///     fn from(e: elastocap_springs::Error) -> Self { AppError::Springs(e) }
+/// }
+/// // Stop at λ_m ≤ 0.8; fail with our own error on a relaxation that does not converge.
+/// let recs = sweep_with(&mut m, &mut x, &opts, SweepStart::default(), |r, _| {
+///     if !r.report.converged {
+///         return Err(AppError::Unconverged(r.lambda_m));
+///     }
+///     Ok(if r.lambda_m <= 0.8 { ControlFlow::Break(()) } else { ControlFlow::Continue(()) })
+/// })
+/// .unwrap();
+/// assert_eq!(recs.len(), 3); // λ_m = 1, 0.9, 0.8
+/// ```
+pub fn sweep_with<E: From<Error>>(
+    model: &mut Model,
+    x: &mut [f64],
+    opts: &SweepOptions,
+    start: SweepStart,
+    mut on_step: impl FnMut(&StepRecord, &[f64]) -> Result<ControlFlow<()>, E>,
+) -> Result<Vec<StepRecord>, E> {
     opts.validate()?;
     let grid = opts.grid();
     if start.index > 0 && !(start.sub_step > 0.0 && start.sub_step.is_finite()) {
-        return Err(Error::InvalidParameter {
+        return Err(E::from(Error::InvalidParameter {
             name: "sub_step",
             value: start.sub_step,
             allowed: "a finite number > 0 (the previous step's next_sub_step)",
-        });
+        }));
     }
     let start_index = start.index;
     if start_index > grid.len() {
-        return Err(Error::InvalidInput {
+        return Err(E::from(Error::InvalidInput {
             what: format!(
                 "sweep start index {start_index} beyond the grid of {} points",
                 grid.len()
             ),
-        });
+        }));
     }
     if start_index == grid.len() {
         return Ok(Vec::new());
@@ -502,8 +545,8 @@ pub fn sweep_from(
             snap_through: snap,
             next_sub_step: h_next,
         };
-        on_step(&rec, x)?;
-        let stop = rec.snap_through && opts.stop_after_snap;
+        let asked = on_step(&rec, x)?.is_break();
+        let stop = asked || (rec.snap_through && opts.stop_after_snap);
         records.push(rec);
         if stop {
             break;

@@ -20,8 +20,9 @@ use crate::Error;
 use crate::continuum::model_surface_stress;
 use crate::measure::measure_moduli;
 use crate::model::{Conventions, Material, Model};
-use crate::sweep::{SweepOptions, sweep};
+use crate::sweep::{SweepOptions, SweepStart, sweep_with};
 use elastocap_mesh::{TetMesh, ball};
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 /// |signed strain| above which a body has left the spherical top: the transition.
@@ -208,9 +209,7 @@ pub fn first_transition(
     let mut past = 0;
     let mut failures = 0;
     let mut stopped_unconverged = false;
-    let mut done = false;
-    let stop = |what: &str| Error::InvalidInput { what: what.into() };
-    let result = sweep(&mut model, &mut x, opts, |r, xs| {
+    sweep_with(&mut model, &mut x, opts, SweepStart::default(), |r, xs| {
         let axes = gyration_axes(xs)?;
         let s = signed_strain(axes);
         steps.push(TransitionStep {
@@ -227,9 +226,9 @@ pub fn first_transition(
             failures += 1;
             if failures >= 2 {
                 stopped_unconverged = true;
-                return Err(stop("two consecutive relaxations did not converge"));
+                return Ok::<_, Error>(ControlFlow::Break(()));
             }
-            return Ok(());
+            return Ok(ControlFlow::Continue(()));
         }
         failures = 0;
         if transition.is_some() {
@@ -241,18 +240,12 @@ pub fn first_transition(
             strain_after = Some(s);
         }
         last = Some((r.lambda_m, s));
-        if past >= STEPS_PAST {
-            done = true;
-            return Err(stop("followed past the transition"));
-        }
-        Ok(())
-    });
-    if let Err(e) = result
-        && !done
-        && !stopped_unconverged
-    {
-        return Err(e);
-    }
+        Ok(if past >= STEPS_PAST {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        })
+    })?;
     let transition_gamma_r_abs = match transition {
         Some((a, b)) => {
             model.set_lambda_m(0.5 * (a + b))?;
