@@ -287,9 +287,10 @@ proptest! {
     /// Several edits at once, and any bytes at all: a result or an error, never a panic.
     #[test]
     fn many_edits_and_arbitrary_bytes_never_panic(
-        // Lists left out here (docs/robustness.md, "Left open"): two lists of 1565 and 145
-        // values (227k runs) took 32 s to expand in this pass; one list is the single-edit
-        // harness's.
+        // Lists left out here: two lists of 1565 and 145 values (227k runs) took 32 s to expand
+        // in this pass (now refused before the expansion, grid.rs
+        // `a_grid_over_the_limit_is_refused_before_it_is_expanded`, but the harness's parse
+        // has no --yes check); one list is the single-edit harness's.
         ms in prop::collection::vec(
             mutation(full_scene().1.len()).prop_filter("no lists", |m| !matches!(m, Mutation::List { .. })),
             1..6,

@@ -217,6 +217,13 @@ fn leaf(path: &str) -> &str {
 /// Parses a scene that may hold lists and expands it. A scene without lists is one run with
 /// an empty folder name (the single-run layout).
 pub fn parse(text: &str) -> anyhow::Result<Grid> {
+    parse_checked(text, true)
+}
+
+/// [`parse`], refusing a grid of more than [`LIMIT`] runs unless `yes` (the program's `--yes`)
+/// as soon as the lists are read — before any run's scene is built, so a mistyped list of 10⁵
+/// values is refused in milliseconds, not after building every run.
+pub fn parse_checked(text: &str, yes: bool) -> anyhow::Result<Grid> {
     let Ok(mut value) = serde_json::from_str::<Value>(text) else {
         // Not JSON: the scene parser says where.
         Scene::parse(text)?;
@@ -284,6 +291,13 @@ pub fn parse(text: &str) -> anyhow::Result<Grid> {
             .into());
         }
     };
+    if total > LIMIT && !yes {
+        return Err(SceneError::file(format!(
+            "the lists expand to {total} runs, more than {LIMIT}: pass --yes to run them all (or \
+             shorten the lists)"
+        ))
+        .into());
+    }
     let mut runs = Vec::with_capacity(total);
     for index in 0..total {
         let mut rest = index;
@@ -468,6 +482,27 @@ mod tests {
   "material": {"k_m": 0.013, "alpha_m": [0, 0.3, 0.4], "kappa_m": 2.5, "b_m": 5e4},
   "activity": {"lambda_m": {"from": 1, "to": 0.8, "step": 0.1}}
 }"#;
+
+    /// The fuzzer's case: lists of 1565 seeds and 145 α_m (226,925 runs) took 32 s to expand
+    /// before the `--yes` check; now they are refused from the list lengths alone, and with
+    /// `yes` (or through `parse`) the same grid still expands.
+    #[test]
+    fn a_grid_over_the_limit_is_refused_before_it_is_expanded() {
+        let seeds: Vec<String> = (1..=1565).map(|k| k.to_string()).collect();
+        let alphas: Vec<String> = (0..145).map(|k| format!("{}", k as f64 / 200.0)).collect();
+        let big = GRID
+            .replace("[1, 2]", &format!("[{}]", seeds.join(", ")))
+            .replace("[0, 0.3, 0.4]", &format!("[{}]", alphas.join(", ")));
+        let e = format!("{:#}", parse_checked(&big, false).unwrap_err());
+        assert!(e.contains("226925 runs") && e.contains("--yes"), "{e}");
+        // Just over the limit, and with yes.
+        let seeds: Vec<String> = (1..=67).map(|k| k.to_string()).collect();
+        let over = GRID.replace("[1, 2]", &format!("[{}]", seeds.join(", ")));
+        assert!(parse_checked(&over, false).is_err(), "201 runs");
+        assert_eq!(parse_checked(&over, true).unwrap().runs.len(), 201);
+        assert_eq!(parse(&over).unwrap().runs.len(), 201);
+        assert_eq!(parse_checked(GRID, false).unwrap().runs.len(), 6);
+    }
 
     #[test]
     fn lists_expand_into_a_product_named_by_parameters() {

@@ -109,11 +109,12 @@ pub struct Loaded {
     pub sources: Vec<MeshSource>,
 }
 
-/// Reads a scene file, expands its lists and checks every run (before any work starts).
-pub fn load_scene(path: &Path) -> anyhow::Result<Loaded> {
+/// Reads a scene file, expands its lists and checks every run (before any work starts); a
+/// grid of more than [`grid::LIMIT`] runs is refused without `yes` before it is expanded.
+pub fn load_scene(path: &Path, yes: bool) -> anyhow::Result<Loaded> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| SceneError::file(format!("cannot read the scene file: {e}")))?;
-    let grid = grid::parse(&text)?;
+    let grid = grid::parse_checked(&text, yes)?;
     let dir = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -154,7 +155,7 @@ impl Run for RunArgs {
             return Err(ArgError::new("--jobs", "0", "at least 1 run at a time").into());
         }
         let t_expand = std::time::Instant::now();
-        let loaded = load_scene(&self.scene).with_context(ctx)?;
+        let loaded = load_scene(&self.scene, self.yes).with_context(ctx)?;
         let expand_seconds = t_expand.elapsed().as_secs_f64();
         let n = loaded.grid.runs.len();
         check_limit(n, self.yes).with_context(ctx)?;

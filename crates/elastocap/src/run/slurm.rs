@@ -112,7 +112,8 @@ fn sbatch(args: &[&str]) -> anyhow::Result<String> {
 impl Run for SlurmArgs {
     fn run(&self, _global: &Global) -> anyhow::Result<Output> {
         let scene_path = self.scene.display().to_string();
-        let loaded = load_scene(&self.scene).with_context(|| format!("scene {scene_path}"))?;
+        let loaded =
+            load_scene(&self.scene, self.yes).with_context(|| format!("scene {scene_path}"))?;
         let runs = loaded.grid.runs.len();
         check_limit(runs, self.yes)?;
         let grid = !loaded.grid.axes.is_empty();
