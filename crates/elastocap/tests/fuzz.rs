@@ -810,6 +810,33 @@ fn a_damaged_series_csv_is_cleaned_or_refused() {
     assert!(e.contains("series.csv is corrupt"), "{e}");
 }
 
+/// Left open by an earlier pass, now closed: a changed value inside a committed step of
+/// `series.json` was carried over by a resume (only `series.csv` was checksummed). Now the
+/// steps are checksummed too (`state/run.json`, `steps_hash`, without the `seconds`): the
+/// intact copy resumes, the changed one is refused.
+#[test]
+fn a_changed_step_in_series_json_is_refused_on_resume() {
+    let f = folders();
+    let dir = scratch("json-step");
+    let run = dir.join("run");
+    copy_dir(&f.run, &run);
+    let scene = f.scene.to_str().unwrap();
+    program(&["run", scene, "--out", run.to_str().unwrap(), "--resume"]).unwrap();
+    let json = run.join("series.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    // A timing change alone is not a change of the results.
+    v["steps"][0]["seconds"] = serde_json::json!(123.0);
+    std::fs::write(&json, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    program(&["run", scene, "--out", run.to_str().unwrap(), "--resume"]).unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    v["steps"][0]["energy"] = serde_json::json!(1.5);
+    std::fs::write(&json, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    let e = program(&["run", scene, "--out", run.to_str().unwrap(), "--resume"]).unwrap_err();
+    assert!(e.contains("series.json is corrupt"), "{e}");
+}
+
 /// Found by the harness: merge took a finished run whose `series.json` was empty as a run of
 /// no steps (runs.csv: converged false, 0 steps); now refused.
 #[test]

@@ -285,6 +285,7 @@ impl Writer<'_> {
         self.state.next = rec.index + 1;
         self.state.sub_step = Some(rec.next_sub_step);
         self.state.series_hash = Some(state::series_hash(&self.csv));
+        self.state.steps_hash = Some(state::steps_hash(&self.steps));
         self.write_state()?;
         if let Some(old) = old {
             let _ = std::fs::remove_file(state::dir(&self.dir).join(old));
@@ -526,6 +527,17 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
                 ))
                 .into());
             }
+            if let Some(h) = &st.steps_hash
+                && &state::steps_hash(&steps) != h
+            {
+                return Err(state::Refused(format!(
+                    "cannot resume in {}: series.json is corrupt: its first {} steps are not \
+                     the ones the run wrote (checksum in state/run.json)",
+                    dir.display(),
+                    st.next
+                ))
+                .into());
+            }
             clean(dir, Some(st.next), st.x.as_deref())?;
             st.next
         }
@@ -574,6 +586,7 @@ pub fn run_one(spec: &RunSpec) -> anyhow::Result<RunOutcome> {
             x_hash: resumed.as_ref().and_then(|s| s.x_hash.clone()),
             sub_step: resumed.as_ref().and_then(|s| s.sub_step),
             series_hash: resumed.as_ref().and_then(|s| s.series_hash.clone()),
+            steps_hash: resumed.as_ref().and_then(|s| s.steps_hash.clone()),
             finished: false,
         },
         bar: &spec.bar,

@@ -54,6 +54,10 @@ pub struct RunState {
     /// written before it was kept): a resume refuses rows changed since.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub series_hash: Option<String>,
+    /// [`steps_hash`] of the `steps` of `series.json` as committed with step `next − 1`
+    /// (absent in states written before it was kept): a resume refuses steps changed since.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steps_hash: Option<String>,
     /// The sweep ended and the final outputs are written.
     pub finished: bool,
 }
@@ -75,6 +79,23 @@ pub fn series_hash(csv: &str) -> String {
         }
     }
     atomic::fnv1a_hex(kept.as_bytes())
+}
+
+/// [`atomic::fnv1a_hex`] of the steps of `series.json` as compact JSON, each without its
+/// `seconds` (as [`series_hash`]). A step read back from the file hashes the same as the one
+/// written: serde_json writes the shortest representation that reads back to the same number.
+pub fn steps_hash(steps: &[serde_json::Value]) -> String {
+    let kept: Vec<serde_json::Value> = steps
+        .iter()
+        .map(|s| {
+            let mut s = s.clone();
+            if let Some(o) = s.as_object_mut() {
+                o.remove("seconds");
+            }
+            s
+        })
+        .collect();
+    atomic::fnv1a_hex(serde_json::Value::Array(kept).to_string().as_bytes())
 }
 
 /// `DIR/state`.
