@@ -55,9 +55,7 @@ fn areas() -> [Area; 7] {
             inputs: &[
                 SPECIAL,
                 "crates/elastocap-dispersion",
-                "xtask/src/scenes/dispersion.rs",
-                "xtask/src/scenes/dispersion_planar.rs",
-                "xtask/src/scenes/dispersion_sphere.rs",
+                "xtask/src/scenes/dispersion",
             ],
         },
         Area {
@@ -65,8 +63,7 @@ fn areas() -> [Area; 7] {
             inputs: &[
                 SPECIAL,
                 "crates/elastocap-shape",
-                "xtask/src/scenes/shape.rs",
-                "xtask/src/scenes/shape_cylinder.rs",
+                "xtask/src/scenes/shape",
             ],
         },
         Area {

@@ -7,7 +7,7 @@ use super::row;
 use elastocap_dispersion::sphere::{self, Droplet, Form, SolveOptions};
 
 const REFERENCE: &str =
-    include_str!("../../../crates/elastocap-dispersion/data/sphere-reference.json");
+    include_str!("../../../../crates/elastocap-dispersion/data/sphere-reference.json");
 
 /// The Fig. 2b grid: 400 log-spaced κ̃_R in [1e-4, 10], thresholds of every l ≤ 200.
 const FIG2B_N: usize = 400;

@@ -16,7 +16,6 @@ use elastocap_shape::{
 use plotters::style::RGBColor;
 use serde_json::json;
 
-#[path = "shape_cylinder.rs"]
 mod cylinder;
 
 pub(super) fn scenes() -> Vec<Scene> {

@@ -1,11 +1,9 @@
 //! Error-vs-runtime benchmarks of the dispersion area: the planar half-space
-//! (`dispersion_planar.rs`) and the spherical droplet (`dispersion_sphere.rs`).
+//! (`planar.rs`) and the spherical droplet (`sphere.rs`).
 
 use super::{BenchOpts, Row};
 
-#[path = "dispersion_planar.rs"]
 mod planar;
-#[path = "dispersion_sphere.rs"]
 mod sphere;
 
 /// One row of the dispersion area.
