@@ -217,20 +217,7 @@ impl TetMesh {
         cell_data: &[(&str, &[f64])],
     ) -> Result<(), Error> {
         let path = path.as_ref();
-        check_data(
-            "point_data",
-            point_data,
-            self.vertices.len(),
-            "one value per vertex",
-            &["boundary"],
-        )?;
-        check_data(
-            "cell_data",
-            cell_data,
-            self.tets.len(),
-            "one value per tetrahedron",
-            &["surface", "radius_ratio"],
-        )?;
+        self.check_arrays(point_data, cell_data)?;
         let topo = self.topology()?;
         self.write_vtu_at(path, &topo, None, point_data, cell_data)
     }
@@ -272,6 +259,17 @@ impl TetMesh {
                 allowed: "one finite point per vertex of the mesh",
             });
         }
+        self.check_arrays(point_data, cell_data)?;
+        let topo = self.topology()?;
+        self.write_vtu_at(path, &topo, Some(positions), point_data, cell_data)
+    }
+
+    /// The extra arrays of the VTU writers: one value per vertex / per cell, names allowed.
+    fn check_arrays(
+        &self,
+        point_data: &[(&str, &[f64])],
+        cell_data: &[(&str, &[f64])],
+    ) -> Result<(), Error> {
         check_data(
             "point_data",
             point_data,
@@ -285,9 +283,7 @@ impl TetMesh {
             self.tets.len(),
             "one value per tetrahedron",
             &["surface", "radius_ratio"],
-        )?;
-        let topo = self.topology()?;
-        self.write_vtu_at(path, &topo, Some(positions), point_data, cell_data)
+        )
     }
 
     /// The VTU writer: `topo` of this mesh, points `positions` (this mesh's own when `None`);

@@ -432,6 +432,22 @@ fn missing_scene_and_unwritable_out_dir() {
     );
 }
 
+/// The JSON a Python `script` prints about the file `path` (its `sys.argv[1]`); a failed
+/// script fails the test with its stderr.
+fn python_json(script: &str, path: &Path) -> Value {
+    let out = Command::new("python3")
+        .args(["-c", script, path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "python3 failed on {}: {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 /// meshio (the reader ParaView users and the paper's SciPy pipeline share) reads a step VTU:
 /// same point and cell counts, and its `energy` cell array sums to the step's total energy
 /// (the per-cell shares add up to F).
@@ -456,16 +472,7 @@ fn meshio_reads_the_step_vtu() {
                   e = m.cell_data['energy'][0]\n\
                   print(json.dumps({'points': len(m.points), 'cells': len(m.cells[0].data),\n\
                   'type': m.cells[0].type, 'energy': [float(v) for v in e]}))\n";
-    let out = Command::new("python3")
-        .args(["-c", script, vtu.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "meshio failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let got: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let got = python_json(script, &vtu);
     let ours = TetMesh::read_vtu(&vtu).unwrap();
     assert_eq!(got["points"], ours.vertices.len());
     assert_eq!(got["cells"], ours.tets.len());
@@ -517,16 +524,7 @@ fn steps_with_inverted_cells_get_their_vtu() {
     for (i, row) in rows.iter().enumerate() {
         let vtu = s.path(&format!("o/step_{i:04}.vtu"));
         assert!(vtu.exists(), "step {i} has no VTU");
-        let out = Command::new("python3")
-            .args(["-c", script, vtu.to_str().unwrap()])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "meshio failed on step {i}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let got: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let got = python_json(script, &vtu);
         assert_eq!(got["cells"], 159);
         assert_eq!(
             got["nonpositive"].as_f64().unwrap(),

@@ -60,11 +60,7 @@ fn areas() -> [Area; 7] {
         },
         Area {
             scenes: shape::scenes,
-            inputs: &[
-                SPECIAL,
-                "crates/elastocap-shape",
-                "xtask/src/scenes/shape",
-            ],
+            inputs: &[SPECIAL, "crates/elastocap-shape", "xtask/src/scenes/shape"],
         },
         Area {
             scenes: springs::scenes,
