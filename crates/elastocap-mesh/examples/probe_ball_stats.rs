@@ -1,4 +1,4 @@
-//! Prints size, timing and quality of ball meshes: `cargo run --release --example ball_stats -- 0.2 0.1`.
+//! Prints size, timing and quality of ball meshes: `cargo run --release --example probe_ball_stats -- 0.2 0.1`.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{MeshOptions, Solid, mesh_solid_with};
 use std::time::Instant;

@@ -1,4 +1,4 @@
-//! Size, volume error and quality of meshes of every solid: `cargo run --release --example solids_stats`.
+//! Size, volume error and quality of meshes of every solid: `cargo run --release --example probe_solids_stats`.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{MeshOptions, Solid, mesh_solid_with};
 

@@ -1,6 +1,6 @@
 //! Cells outside the dihedral targets (15°, 155°) of cylinder, cone and frustum meshes, with
 //! where their vertices sit (RIM, disk centre CEN, disk "cap", lateral "side", interior "in"):
-//! `cargo run --release --example sliver_probe -- 0.15`.
+//! `cargo run --release --example probe_slivers -- 0.15`.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_mesh::{MeshOptions, SLIVER_DIHEDRAL_DEG, Solid, dihedral_angles, mesh_solid_with};
 
