@@ -202,7 +202,16 @@ fn cubic_q_root(kappa: f64, s: f64, c: f64, tol: f64) -> Result<Option<f64>, Err
         return Ok((s > 0.0).then_some(c / s));
     }
     let h = |q: f64| kappa * q * q * q + s * q - c;
-    let mut q = if s > 0.0 { c } else { 1.0 / kappa.sqrt() + c };
+    // Start on the right of the root, at an upper bound of it (h is convex on q > 0, so Newton
+    // then descends monotonically): κq³ ≤ c (and q ≤ c/s) for s ≥ 0; κq³ = c + |s|q ≤
+    // 2 max(c, |s|q) for s < 0. A start at O(1) needed ~log(κ)/log(3/2) steps for large κ̃
+    // (more than MAX_ITER at κ̃ = 1e300, where the root is ~1e-100).
+    let mut q = if s >= 0.0 {
+        let b = (c / kappa).cbrt();
+        if s > 0.0 { b.min(c / s) } else { b }
+    } else {
+        (2.0 * c / kappa).cbrt().max((-2.0 * s / kappa).sqrt())
+    };
     for _ in 0..MAX_ITER {
         let step = h(q) / (3.0 * kappa * q * q + s);
         if step.is_nan() || step <= 0.0 {

@@ -61,8 +61,9 @@ fn value_or_named<T>(r: Result<T, Error>, names: &[&str], leaky: bool, what: &st
             None
         }
         Err(Error::NoDecayingRoot { .. }) if leaky => None,
-        // Left open (docs/robustness.md): a few extreme pairs (κ̃ = 1e300 at small q̃) end in
-        // a solver error that names no argument; typed, never a panic or NaN. Counted.
+        // Any other error (a solver that did not converge, naming no argument) is counted: the
+        // planar walk allows none (κ̃ = 1e300 gave 18 until the cutoff's Newton started at an
+        // upper bound of the root).
         Err(e) => {
             OTHER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             eprintln!("{what}: {e}");
@@ -173,7 +174,7 @@ fn planar_entry_points_on_hostile_arguments() {
     }
     let other = OTHER.load(std::sync::atomic::Ordering::Relaxed);
     eprintln!("planar: {roots} roots checked, {errors} errors ({other} not naming an argument)");
-    assert!(other <= 40, "{other} solver errors");
+    assert_eq!(other, 0, "solver errors naming no argument");
     assert!(roots > 50 && errors > 50, "{roots} roots, {errors} errors");
     assert!(t0.elapsed().as_secs_f64() < 20.0, "took {:?}", t0.elapsed());
 }
