@@ -16,16 +16,7 @@ use elastocap_springs::Objective as _;
 use elastocap_springs::solve::{Newton, NewtonOptions};
 
 fn row(method: &str, a: f64, error: f64, kind: &str, s: f64, note: String) -> Row {
-    Row {
-        area: "memory".into(),
-        method: method.into(),
-        knob: "edge a".into(),
-        knob_value: a,
-        error,
-        error_kind: kind.into(),
-        seconds: s,
-        note,
-    }
+    Row::new("memory", method, "edge a", a, error, kind, s, note)
 }
 
 /// (peak MiB since the reset, RSS MiB before, whether the reset worked).

@@ -13,16 +13,7 @@ use elastocap_mesh::{MeshOptions, Solid, TetMesh, delaunay, mesh_solid_with};
 use std::time::Instant;
 
 fn row(method: &str, a: f64, error: f64, kind: &str, s: f64, note: String) -> Row {
-    Row {
-        area: "mesh".into(),
-        method: method.into(),
-        knob: "edge a".into(),
-        knob_value: a,
-        error,
-        error_kind: kind.into(),
-        seconds: s,
-        note,
-    }
+    Row::new("mesh", method, "edge a", a, error, kind, s, note)
 }
 
 const VOLUME_ERROR: &str = "1 − V_mesh/(4π/3), unit ball";

@@ -40,6 +40,34 @@ pub struct Row {
     pub note: String,
 }
 
+impl Row {
+    /// A row of `area`: `method` at `knob` = `knob_value`, its `error` (what it measures:
+    /// `error_kind`), the wall time per call or run, and a note. The one constructor each area's
+    /// own `row` helper fills in.
+    #[allow(clippy::too_many_arguments)] // one per field of the row, named at every call
+    pub fn new(
+        area: &str,
+        method: &str,
+        knob: &str,
+        knob_value: f64,
+        error: f64,
+        error_kind: &str,
+        seconds: f64,
+        note: impl Into<String>,
+    ) -> Row {
+        Row {
+            area: area.into(),
+            method: method.into(),
+            knob: knob.into(),
+            knob_value,
+            error,
+            error_kind: error_kind.into(),
+            seconds,
+            note: note.into(),
+        }
+    }
+}
+
 /// JSON has no NaN: serde_json writes it as `null`; read it back as NaN.
 fn null_as_nan<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))

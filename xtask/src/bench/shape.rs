@@ -10,16 +10,7 @@ use elastocap_shape::{
 use std::time::Instant;
 
 fn row(method: &str, knob: &str, kv: f64, error: f64, kind: &str, s: f64, note: &str) -> Row {
-    Row {
-        area: "shape".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value: kv,
-        error,
-        error_kind: kind.into(),
-        seconds: s,
-        note: note.into(),
-    }
+    Row::new("shape", method, knob, kv, error, kind, s, note)
 }
 
 fn mr(kappa_r: f64) -> impl Fn(f64) -> Ellipsoid<MooneyRivlin> + Sync + Copy {

@@ -23,16 +23,9 @@ fn row(
     seconds: f64,
     note: &str,
 ) -> Row {
-    Row {
-        area: "shape".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value,
-        error,
-        error_kind: error_kind.into(),
-        seconds,
-        note: note.into(),
-    }
+    Row::new(
+        "shape", method, knob, knob_value, error, error_kind, seconds, note,
+    )
 }
 
 pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {

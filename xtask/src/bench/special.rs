@@ -21,16 +21,7 @@ const JN_KIND: &str = "max rel err vs mpmath (away from zeros)";
 const COND_AWAY_FROM_ZERO: f64 = 2e3;
 
 fn row(method: &str, knob: &str, kv: f64, error: f64, kind: &str, s: f64, note: &str) -> Row {
-    Row {
-        area: "special".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value: kv,
-        error,
-        error_kind: kind.into(),
-        seconds: s,
-        note: note.into(),
-    }
+    Row::new("special", method, knob, kv, error, kind, s, note)
 }
 
 /// Max of `err` over `pts`, and the time per point of `eval` over all of them (summed, so the

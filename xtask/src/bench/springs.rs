@@ -70,16 +70,7 @@ fn row(
     seconds: f64,
     note: String,
 ) -> Row {
-    Row {
-        area: "springs".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value: value,
-        error,
-        error_kind: kind.into(),
-        seconds,
-        note,
-    }
+    Row::new("springs", method, knob, value, error, kind, seconds, note)
 }
 
 fn material() -> Material {

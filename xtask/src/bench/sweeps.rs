@@ -21,16 +21,16 @@ use std::process::Command;
 use std::time::Instant;
 
 fn row(method: &str, steps: usize, error: f64, seconds: f64, note: String) -> Row {
-    Row {
-        area: "sweeps".into(),
-        method: method.into(),
-        knob: "steps".into(),
-        knob_value: steps as f64,
+    Row::new(
+        "sweeps",
+        method,
+        "steps",
+        steps as f64,
         error,
-        error_kind: "machinery time / sweep time".into(),
+        "machinery time / sweep time",
         seconds,
         note,
-    }
+    )
 }
 
 fn scene(to: f64, alpha: &str, outputs: &str) -> String {

@@ -8,16 +8,7 @@ mod sphere;
 
 /// One row of the dispersion area.
 fn row(method: &str, knob: &str, v: f64, error: f64, kind: &str, seconds: f64, note: &str) -> Row {
-    Row {
-        area: "dispersion".into(),
-        method: method.into(),
-        knob: knob.into(),
-        knob_value: v,
-        error,
-        error_kind: kind.into(),
-        seconds,
-        note: note.into(),
-    }
+    Row::new("dispersion", method, knob, v, error, kind, seconds, note)
 }
 
 pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
