@@ -117,31 +117,47 @@ fn l_color(l: u32) -> RGBColor {
     color(l as usize)
 }
 
-fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
-    let edge = if ctx.quick {
-        QUICK_EDGE
-    } else {
-        edge_for_vertices(&Solid::Ball { radius: RADIUS }, VERTICES)?
-    };
-    let mesh = ball(RADIUS, edge, SEED)?;
-    let material = Material::paper(ALPHA_M);
-    ctx.seed(SEED);
-    ctx.param("quick", ctx.quick);
-    ctx.param(
-        "mesh",
-        json!({"generator": "elastocap_mesh::ball(R, edge, SEED)", "edge": edge, "vertices": mesh.vertices.len(), "radius": RADIUS}),
-    );
-    ctx.param(
-        "material",
-        json!({"k_m": material.k_m, "kappa_m": material.kappa_m, "b_m": material.b_m, "alpha_m": ALPHA_M}),
-    );
-    ctx.param(
-        "conventions",
-        "spring_constant = rest_length_squared (k ∝ r₀²), the rest default",
-    );
+/// The sweep of the scene at grid step `step`: from λ_m = 1 to the first snap-through.
+fn sweep_options(step: f64) -> SweepOptions {
+    SweepOptions {
+        from: 1.0,
+        to: 0.3,
+        step,
+        min_step: step / 16.0,
+        stop_after_snap: true,
+        ..Default::default()
+    }
+}
 
+/// Everything the scene computes on one mesh: the pinned μ, the passive spectra and the
+/// effective moduli they imply, the sweep with the spectrum at each accepted state, the fold, the
+/// measured l = 2 zero and the predicted thresholds.
+struct Analysis {
+    moduli: elastocap_springs::measure::Moduli,
+    mu_pinned: f64,
+    passive_json: Vec<serde_json::Value>,
+    s2_0: f64,
+    s2_k: f64,
+    mu_eff: f64,
+    kappa_eff2: f64,
+    kappa_eff3: Option<f64>,
+    kappa_lattice: f64,
+    kappa_paper: f64,
+    steps: Vec<SpectrumStep>,
+    fold: Option<(f64, f64)>,
+    fold_gamma: Option<f64>,
+    zero: Option<f64>,
+    predictions: Vec<(String, f64, f64)>,
+}
+
+fn analyse(
+    mesh: &TetMesh,
+    material: Material,
+    step: f64,
+    on_step: impl Fn(),
+) -> anyhow::Result<Analysis> {
     // μ of the pinned-boundary calibration.
-    let moduli = measure_moduli(&mesh, material, conventions(), 0.01, 1e-8)?;
+    let moduli = measure_moduli(mesh, material, conventions(), 0.01, 1e-8)?;
     let mu_pinned = moduli.mu_spheroid;
 
     // The passive ball's spectrum: κ_eff and μ_eff.
@@ -150,7 +166,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     let mut means = Vec::new();
     for km in [0.0, kappa_m] {
         for lm in [1.0, 1.0 - SLOPE_STEP] {
-            let (gamma, s) = passive(&mesh, km, lm)?;
+            let (gamma, s) = passive(mesh, km, lm)?;
             let (m2, m3) = clusters(&s);
             passive_json.push(json!({
                 "kappa_m": km, "lambda_m": lm, "gamma": gamma, "l2_mean": m2, "l3_mean": m3,
@@ -192,18 +208,9 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     let kappa_paper = paper_kappa(kappa_m);
 
     // The sweep with the spectrum at each accepted state.
-    let step = if ctx.quick { 0.05 } else { 0.025 };
-    let opts = SweepOptions {
-        from: 1.0,
-        to: 0.3,
-        step,
-        min_step: step / 16.0,
-        stop_after_snap: true,
-        ..Default::default()
-    };
-    let mut model = Model::new(&mesh, material, conventions(), 1.0)?;
+    let opts = sweep_options(step);
+    let mut model = Model::new(mesh, material, conventions(), 1.0)?;
     let mut x = model.rest_positions().to_vec();
-    let pb = ctx.progress(opts.grid().len() as u64, "sweep + spectrum");
     let steps = sweep_with_spectrum(
         &mut model,
         &mut x,
@@ -214,11 +221,10 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         },
         None,
         |_, _| {
-            pb.inc(1);
+            on_step();
             Ok(())
         },
     )?;
-    pb.finish_and_clear();
     let pre: Vec<&SpectrumStep> = steps
         .iter()
         .take_while(|s| !s.record.snap_through)
@@ -260,6 +266,163 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         ))
     })
     .collect::<anyhow::Result<_>>()?;
+    Ok(Analysis {
+        moduli,
+        mu_pinned,
+        passive_json,
+        s2_0,
+        s2_k,
+        mu_eff,
+        kappa_eff2,
+        kappa_eff3,
+        kappa_lattice,
+        kappa_paper,
+        steps,
+        fold,
+        fold_gamma,
+        zero,
+        predictions,
+    })
+}
+
+/// One seed's headline numbers: |γ̃_R| with its own pinned μ.
+struct SeedNumbers {
+    mu_pinned: f64,
+    kappa_eff2: f64,
+    kappa_eff3: Option<f64>,
+    measured: Option<f64>,
+    predicted: Option<f64>,
+    fold: Option<f64>,
+}
+
+impl SeedNumbers {
+    fn of(
+        mu_pinned: f64,
+        kappa_eff2: f64,
+        kappa_eff3: Option<f64>,
+        zero: Option<f64>,
+        fold_gamma: Option<f64>,
+        predictions: &[(String, f64, f64)],
+    ) -> Self {
+        let abs_gr = |g: f64| g.abs() / (mu_pinned * RADIUS);
+        SeedNumbers {
+            mu_pinned,
+            kappa_eff2,
+            kappa_eff3,
+            measured: zero.map(abs_gr),
+            predicted: predictions
+                .iter()
+                .find(|p| p.0 == "μ pinned, κ_eff")
+                .map(|p| abs_gr(p.2)),
+            fold: fold_gamma.map(abs_gr),
+        }
+    }
+}
+
+fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
+    let edge = if ctx.quick {
+        QUICK_EDGE
+    } else {
+        edge_for_vertices(&Solid::Ball { radius: RADIUS }, VERTICES)?
+    };
+    let mesh = ball(RADIUS, edge, SEED)?;
+    let material = Material::paper(ALPHA_M);
+    ctx.seed(SEED);
+    ctx.param("quick", ctx.quick);
+    ctx.param(
+        "mesh",
+        json!({"generator": "elastocap_mesh::ball(R, edge, SEED)", "edge": edge, "vertices": mesh.vertices.len(), "radius": RADIUS}),
+    );
+    ctx.param(
+        "material",
+        json!({"k_m": material.k_m, "kappa_m": material.kappa_m, "b_m": material.b_m, "alpha_m": ALPHA_M}),
+    );
+    ctx.param(
+        "conventions",
+        "spring_constant = rest_length_squared (k ∝ r₀²), the rest default",
+    );
+
+    let step = if ctx.quick { 0.05 } else { 0.025 };
+    let pb = ctx.progress(sweep_options(step).grid().len() as u64, "sweep + spectrum");
+    let Analysis {
+        moduli,
+        mu_pinned,
+        passive_json,
+        s2_0,
+        s2_k,
+        mu_eff,
+        kappa_eff2,
+        kappa_eff3,
+        kappa_lattice,
+        kappa_paper,
+        steps,
+        fold,
+        fold_gamma,
+        zero,
+        predictions,
+    } = analyse(&mesh, material, step, || pb.inc(1))?;
+    pb.finish_and_clear();
+
+    // The same analysis on two more mesh seeds (full run only): the seed spread of the measured
+    // and predicted thresholds and of the moduli behind them.
+    let summary = |seed: u64, vertices: usize, a: &SeedNumbers| {
+        json!({"seed": seed, "vertices": vertices, "mu_pinned": a.mu_pinned,
+               "kappa_eff_l2": a.kappa_eff2, "kappa_eff_l3": a.kappa_eff3,
+               "measured_abs_gamma_r": a.measured, "predicted_abs_gamma_r": a.predicted,
+               "fold_abs_gamma_r": a.fold})
+    };
+    let first = SeedNumbers::of(
+        mu_pinned,
+        kappa_eff2,
+        kappa_eff3,
+        zero,
+        fold_gamma,
+        &predictions,
+    );
+    let mut seeds_json = vec![summary(SEED, mesh.vertices.len(), &first)];
+    let mut per_seed = vec![first];
+    if !ctx.quick {
+        let pb = ctx.progress(2, "seeds 2 and 3");
+        for seed in [2, 3] {
+            let m = ball(RADIUS, edge, seed)?;
+            let a = analyse(&m, material, step, || ())?;
+            let n = SeedNumbers::of(
+                a.mu_pinned,
+                a.kappa_eff2,
+                a.kappa_eff3,
+                a.zero,
+                a.fold_gamma,
+                &a.predictions,
+            );
+            seeds_json.push(summary(seed, m.vertices.len(), &n));
+            per_seed.push(n);
+            pb.inc(1);
+        }
+        pb.finish_and_clear();
+    }
+    let spread = |f: fn(&SeedNumbers) -> Option<f64>| {
+        let v: Vec<f64> = per_seed.iter().filter_map(f).collect();
+        let n = v.len() as f64;
+        let m = v.iter().sum::<f64>() / n;
+        let sd = if v.len() > 1 {
+            (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
+        } else {
+            0.0
+        };
+        json!({"mean": m, "std": sd, "n": v.len()})
+    };
+    ctx.data(
+        "seeds",
+        json!({
+            "runs": seeds_json,
+            "measured_abs_gamma_r": spread(|s| s.measured),
+            "predicted_abs_gamma_r": spread(|s| s.predicted),
+            "mu_pinned": spread(|s| Some(s.mu_pinned)),
+            "kappa_eff_l2": spread(|s| Some(s.kappa_eff2)),
+            "kappa_eff_l3": spread(|s| s.kappa_eff3),
+            "note": "|γ̃_R| with each seed's own pinned μ; predicted: μ pinned and κ_eff from l = 2",
+        }),
+    );
     let abs_gr = |g: f64| g.abs() / (mu_pinned * RADIUS);
 
     // CSV of every mode at every accepted state.
