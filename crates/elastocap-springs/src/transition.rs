@@ -182,7 +182,7 @@ pub struct FirstTransition {
 /// converge. `mu` (> 0) scales the network's surface stress into |γ̃_R|.
 ///
 /// Errors: `mu` not a finite number > 0 ([`Error::InvalidParameter`]); what [`Model::new`] and
-/// [`sweep`] reject.
+/// [`crate::sweep::sweep`] reject.
 pub fn first_transition(
     mesh: &TetMesh,
     material: Material,
