@@ -107,9 +107,14 @@ fn steps_without_seconds(path: &Path) -> Vec<Value> {
 }
 
 /// Every file in `dir` is complete: `series.csv` ends its last row, `series.json` and
-/// `state/run.json` parse, every `step_*.vtu` reads back as a mesh.
+/// `state/run.json` parse, every `step_*.vtu` reads back as a mesh. A run killed before it
+/// created `dir` has written nothing, so nothing half.
 fn assert_nothing_half_written(dir: &Path) {
-    for entry in std::fs::read_dir(dir).unwrap() {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        assert!(!dir.exists(), "{} unreadable", dir.display());
+        return;
+    };
+    for entry in entries {
         let p = entry.unwrap().path();
         let name = p.file_name().unwrap().to_string_lossy().into_owned();
         if name == "series.csv" {
