@@ -1,5 +1,7 @@
 //! Files: VTU (VTK XML unstructured grid, ASCII) out and in, gmsh MSH 4.1 (ASCII) in.
 //!
+//! Size: VTU writer and reader and the gmsh MSH reader with their round-trip and corruption tests.
+//!
 //! Readers keep the tetrahedra, ignore lower-dimensional cells (boundary triangles, lines,
 //! points), drop vertices no tetrahedron uses, and check the result with
 //! [`TetMesh::validate`], so an inverted cell or a non-manifold surface is rejected with what

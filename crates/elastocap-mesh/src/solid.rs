@@ -1,6 +1,9 @@
 //! The convex solids we mesh: inside tests, nearest-point projection onto the boundary, exact
 //! volume and area, sharp features, and uniform sampling of the boundary.
 //!
+//! Size: the five solids' geometry (volume, area, projection, features, sampling) behind one enum,
+//! and its tests.
+//!
 //! Ball, cuboid, cylinder and cone answer their queries through `parry3d-f64`'s shapes (axis
 //! along y, as parry has it); the truncated cone, which parry lacks, is solved in its (ρ, y)
 //! half-plane.

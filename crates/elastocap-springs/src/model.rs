@@ -1,5 +1,8 @@
 //! The model of Eq. MicroscopicEnergy on a mesh: which terms it holds, their parameters and
 //! conventions, and the assembly of energy, gradient and sparse Hessian.
+//!
+//! Size: the spring model's energy, gradient and Hessian assembly over all terms, with the slots
+//! that tie them to one pattern.
 
 use crate::Error;
 use crate::hessian::{Objective, SparsePattern};

@@ -2,6 +2,9 @@
 //! material (α_m = 0.4, k_m = 0.013, κ_m = 2.5, B_m = 5·10⁴) under k ∝ r₀² on balls of radius 1
 //! (mesh seed 1), relaxed by the continuation in λ_m.
 //!
+//! Size: the springs bench areas (per-step times, scaling, tolerances, SciPy baseline) share their
+//! mesh and sweep set-up in one file.
+//!
 //! * Time per λ_m step against degrees of freedom: the ten-step segment λ_m = 1.0 → 0.55
 //!   (0.05 apart), every step to ‖g‖∞ ≤ 1e-8 by Newton (`sweep`, its default lowest-eigenvalue
 //!   estimate on), on balls of edge 0.3, 0.2 (the paper's mesh: the 661-vertex target of

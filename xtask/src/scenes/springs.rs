@@ -3,6 +3,9 @@
 //! active driving |γ̃_R| with the Mooney–Rivlin continuum minima overlaid, renderings of the
 //! relaxed shapes, and the same sweeps under every convention the paper leaves open.
 //!
+//! Size: every springs figure and table of docs/springs.md in one scene (fig3d, fig3e, conventions
+//! and their shared runs); to split by figure.
+//!
 //! fig3d and fig3e show the same three sweeps (α_m = 0, 0.3, 0.4); they are computed once per
 //! process (per `--quick` flag) and shared, since `cargo xtask reproduce` runs scenes one after
 //! the other in one process.

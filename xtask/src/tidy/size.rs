@@ -16,40 +16,7 @@ pub const HEADER_LINES: usize = 30;
 
 /// Files over the limit whose reason is kept here until it is written at their top (or the
 /// file is split): path from the workspace root, reason.
-pub const ALLOW: &[(&str, &str)] = &[
-    (
-        "xtask/src/scenes/springs.rs",
-        "every springs figure and table of docs/springs.md in one scene; to split by figure",
-    ),
-    (
-        "xtask/src/bench/springs.rs",
-        "the springs bench areas (per-step times, scaling, tolerances, SciPy baseline) in one file",
-    ),
-    (
-        "crates/elastocap-springs/src/solve/newton.rs",
-        "the Newton solver with its shift, line search, tangent predictor and Lanczos control",
-    ),
-    (
-        "crates/elastocap-springs/src/model.rs",
-        "the spring model's energy, gradient and Hessian assembly over all terms",
-    ),
-    (
-        "crates/elastocap/src/run/scene.rs",
-        "the scene file's schema, defaults and field-path validation in one place",
-    ),
-    (
-        "crates/elastocap-mesh/src/io.rs",
-        "VTU writer and reader, gmsh MSH 2/4 reader with their round-trip tests",
-    ),
-    (
-        "crates/elastocap-mesh/src/solid.rs",
-        "the five solids' geometry (volume, area, projection, features, sampling) and tests",
-    ),
-    (
-        "crates/elastocap-dispersion/tests/it/sphere.rs",
-        "the sphere dispersion tests against the committed high-precision references",
-    ),
-];
+pub const ALLOW: &[(&str, &str)] = &[];
 
 /// Every `.rs` file under `root`'s `crates/`, `xtask/` and `tests/` (no `target` folders).
 pub fn sources(root: &Path) -> Vec<PathBuf> {

@@ -2,6 +2,9 @@
 //! `data/gen-sphere-reference.py` (which solves Eq. DispersionSphere as printed), closed-form
 //! thresholds and boundaries, the classical limits (Lamb's passive sphere, Rayleigh's drop, the
 //! half-space), the branch structure, and the hard corners.
+//!
+//! Size: the sphere dispersion tests against the committed high-precision references, one
+//! reference set per test.
 
 use elastocap_dispersion::Error;
 use elastocap_dispersion::sphere::{

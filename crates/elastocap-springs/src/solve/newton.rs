@@ -1,6 +1,9 @@
 //! Safeguarded sparse Newton minimisation (modified Cholesky with an added multiple of the
 //! identity, round-off-aware backtracking line search).
 //!
+//! Size: the Newton solver with its shift control, line search, factorisation and Lanczos estimate
+//! share private state; about half the file is their tests.
+//!
 //! See the [module docs](super) for the method and the accuracy knob.
 
 use std::fmt;

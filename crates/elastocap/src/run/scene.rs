@@ -2,6 +2,9 @@
 //! parameters of Eq. MicroscopicEnergy, the λ_m grid of the continuation, the solver, the
 //! conventions the paper leaves open, the continuum mapping and the outputs.
 //!
+//! Size: the scene file's schema, defaults and field-path validation in one place, so that a key
+//! and its check cannot drift apart.
+//!
 //! `docs/scenes.md` documents every key (type, default, unit, range, the paper's quantity).
 //! Unknown keys are rejected everywhere; errors name the field path (`material.k_m`) and, for
 //! JSON errors, the line and column.
