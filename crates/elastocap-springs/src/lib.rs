@@ -17,6 +17,7 @@ mod hessian;
 pub mod kappa_fit;
 pub mod measure;
 mod model;
+mod network;
 pub mod solve;
 pub mod spectrum;
 pub mod sweep;

@@ -602,7 +602,7 @@ impl Model {
         self.gamma = if pre {
             0.0
         } else {
-            crate::continuum::network_surface_stress(km, abar, lambda_m)
+            crate::network::network_surface_stress(km, abar, lambda_m)
         };
         Ok(())
     }

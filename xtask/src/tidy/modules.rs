@@ -19,22 +19,13 @@ use std::collections::{BTreeMap, BTreeSet};
 /// Cycles kept until their owners break them: package, the parent module (`""` for the crate
 /// root), the modules of the cycle (sorted, comma-separated), why. An entry that no longer
 /// matches a cycle is itself a violation, so the list only shrinks.
-pub const ALLOW: &[(&str, &str, &str, &str)] = &[
-    (
-        "elastocap",
-        "",
-        "cli, measure, quick, run",
-        "the command-line types (`cli::Global`, `cli::Run`) live beside the dispatcher that \
+pub const ALLOW: &[(&str, &str, &str, &str)] = &[(
+    "elastocap",
+    "",
+    "cli, measure, quick, run",
+    "the command-line types (`cli::Global`, `cli::Run`) live beside the dispatcher that \
          calls `quick` and `run`; to move into a `cli` leaf both sides use",
-    ),
-    (
-        "elastocap-springs",
-        "",
-        "continuum, model",
-        "`model` reports the continuum surface stress (`continuum::network_surface_stress`) \
-         while `continuum` maps the model's parameters; to move the shared formula to a leaf",
-    ),
-];
+)];
 
 /// A cycle among the children of `parent`, with its message.
 #[derive(Clone, Debug)]
