@@ -26,7 +26,7 @@ pub mod transition;
 pub use error::Error;
 pub use hessian::{Objective, SparsePattern};
 pub use model::{
-    BendingReference, Conventions, Material, Model, SpringConstant, SurfaceModel, SurfaceStiffness,
-    TermEnergies,
+    BendingReference, Conventions, LAMBDA_M_MAX, LAMBDA_M_MIN, Material, Model, SpringConstant,
+    SurfaceModel, SurfaceStiffness, TermEnergies,
 };
 mod terms;

@@ -838,11 +838,11 @@ impl Model {
 pub(crate) const MATERIAL_MAX: f64 = 1e100;
 
 /// Largest allowed activity λ_m.
-pub(crate) const LAMBDA_M_MAX: f64 = 1.5;
+pub const LAMBDA_M_MAX: f64 = 1.5;
 /// Smallest allowed activity λ_m: the surface springs' rest length is r/λ_m, and below this
 /// their forces, which grow as λ_m⁻², leave double precision on a mesh of unit size (at
 /// λ_m = 5e-324 the rest length was infinite and the gradient NaN).
-pub(crate) const LAMBDA_M_MIN: f64 = 1e-3;
+pub const LAMBDA_M_MIN: f64 = 1e-3;
 /// The allowed range in words.
 pub(crate) const LAMBDA_M_ALLOWED: &str = "1e-3 <= lambda_m <= 1.5";
 

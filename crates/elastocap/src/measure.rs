@@ -85,7 +85,7 @@ pub struct MeasureSpec {
     pub seeds: Option<Vec<u64>>,
     /// Strain amplitudes of the small deformations for μ and B (each 0 < ε < 0.2).
     pub strains: Vec<f64>,
-    /// Activities λ_m at which γ and the area modulus are measured (each 0 < λ_m ≤ 1.5).
+    /// Activities λ_m at which γ and the area modulus are measured (each 1e-3 ≤ λ_m ≤ 1.5, the model's range).
     pub lambda_m: Vec<f64>,
     /// Cylinder and sphere radii, in units of the ball's radius (at least two distinct).
     pub radii: Vec<f64>,
@@ -214,8 +214,8 @@ impl MeasureScene {
         list(
             "measure.lambda_m",
             &s.lambda_m,
-            &|x| x > 0.0 && x <= 1.5,
-            "activities 0 < λ_m ≤ 1.5",
+            &|x| (elastocap_springs::LAMBDA_M_MIN..=elastocap_springs::LAMBDA_M_MAX).contains(&x),
+            "activities 1e-3 ≤ λ_m ≤ 1.5 (the model's range)",
         )?;
         list(
             "measure.radii",
