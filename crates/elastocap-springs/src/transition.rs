@@ -152,6 +152,8 @@ pub struct FirstTransition {
     pub alpha_m: f64,
     /// Vertices of the mesh.
     pub vertices: usize,
+    /// Mean edge ā of the rest mesh ([`Model::edge_mean`]).
+    pub edge_mean: f64,
     /// The μ that scales γ into γ̃_R (the caller's measurement).
     pub mu: f64,
     /// Every finished step, converged or not.
@@ -256,6 +258,7 @@ pub fn first_transition(
     Ok(FirstTransition {
         alpha_m: material.alpha_m,
         vertices: mesh.vertices.len(),
+        edge_mean: model.edge_mean(),
         mu,
         steps,
         transition,
@@ -394,8 +397,6 @@ pub struct LimitRun {
     pub edge: f64,
     /// Mesh seed.
     pub seed: u64,
-    /// Mean edge ā of the mesh.
-    pub edge_mean: f64,
     /// The scaled material.
     pub material: Material,
     /// The mesh's own μ (spheroidal calibration).
@@ -477,12 +478,10 @@ pub fn continuum_limit(
                 ),
             });
         }
-        let edge_mean = Model::new(&mesh, material, c, 1.0)?.edge_mean();
         let run = first_transition(&mesh, material, c, mm.mu_spheroid, &opts.sweep)?;
         let r = LimitRun {
             edge,
             seed,
-            edge_mean,
             material,
             mu: mm.mu_spheroid,
             run,
@@ -500,7 +499,7 @@ pub fn continuum_limit(
     let mu_mean = runs.iter().map(|r| r.mu).sum::<f64>() / runs.len() as f64;
     let pts: Vec<(f64, f64)> = runs
         .iter()
-        .filter_map(|r| r.run.transition_gamma_r_abs.map(|g| (r.edge_mean, g)))
+        .filter_map(|r| r.run.transition_gamma_r_abs.map(|g| (r.run.edge_mean, g)))
         .collect();
     let linear = poly_fit(&pts, 1).map(|(c, se)| (c[0], c[1], se));
     let quadratic = poly_fit(&pts, 2).map(|(c, se)| (c[0], se));

@@ -97,7 +97,7 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
             edge: r.edge,
             seed: r.seed,
             vertices: r.run.vertices,
-            edge_mean: r.edge_mean,
+            edge_mean: r.run.edge_mean,
             material: [
                 r.material.k_m,
                 r.material.alpha_m,
