@@ -214,6 +214,18 @@ fn leaf(path: &str) -> &str {
     path.rsplit('.').next().unwrap_or(path)
 }
 
+/// Refuses a grid larger than [`LIMIT`] without `--yes`.
+pub fn check_limit(runs: usize, yes: bool) -> anyhow::Result<()> {
+    if runs > LIMIT && !yes {
+        return Err(SceneError::file(format!(
+            "the lists expand to {runs} runs, more than {LIMIT}: pass --yes to run them all (or \
+             shorten the lists)"
+        ))
+        .into());
+    }
+    Ok(())
+}
+
 /// Parses a scene that may hold lists and expands it. A scene without lists is one run with
 /// an empty folder name (the single-run layout).
 pub fn parse(text: &str) -> anyhow::Result<Grid> {
@@ -291,13 +303,7 @@ pub fn parse_checked(text: &str, yes: bool) -> anyhow::Result<Grid> {
             .into());
         }
     };
-    if total > LIMIT && !yes {
-        return Err(SceneError::file(format!(
-            "the lists expand to {total} runs, more than {LIMIT}: pass --yes to run them all (or \
-             shorten the lists)"
-        ))
-        .into());
-    }
+    check_limit(total, yes)?;
     let mut runs = Vec::with_capacity(total);
     for index in 0..total {
         let mut rest = index;

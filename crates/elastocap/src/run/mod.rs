@@ -132,19 +132,6 @@ pub fn load_scene(path: &Path, yes: bool) -> anyhow::Result<Loaded> {
     Ok(Loaded { grid, sources })
 }
 
-/// Refuses a grid larger than [`grid::LIMIT`] without `--yes`.
-pub fn check_limit(runs: usize, yes: bool) -> anyhow::Result<()> {
-    if runs > grid::LIMIT && !yes {
-        return Err(SceneError::file(format!(
-            "the lists expand to {runs} runs, more than {}: pass --yes to run them all (or \
-             shorten the lists)",
-            grid::LIMIT
-        ))
-        .into());
-    }
-    Ok(())
-}
-
 impl Run for RunArgs {
     fn run(&self, _global: &Global) -> anyhow::Result<Output> {
         let show = !self.no_progress && std::io::stderr().is_terminal();
@@ -158,7 +145,6 @@ impl Run for RunArgs {
         let loaded = load_scene(&self.scene, self.yes).with_context(ctx)?;
         let expand_seconds = t_expand.elapsed().as_secs_f64();
         let n = loaded.grid.runs.len();
-        check_limit(n, self.yes).with_context(ctx)?;
         if let Some(s) = shard
             && s.count > n
         {

@@ -16,7 +16,7 @@ use anyhow::Context as _;
 use clap::Args;
 use serde_json::json;
 
-use super::{atomic, check_limit, load_scene};
+use super::{atomic, load_scene};
 use crate::cli::{Global, Run};
 use crate::{ArgError, Output};
 
@@ -115,7 +115,6 @@ impl Run for SlurmArgs {
         let loaded =
             load_scene(&self.scene, self.yes).with_context(|| format!("scene {scene_path}"))?;
         let runs = loaded.grid.runs.len();
-        check_limit(runs, self.yes)?;
         let grid = !loaded.grid.axes.is_empty();
         let n = match self.tasks {
             Some(0) => return Err(ArgError::new("--tasks", "0", "at least 1 task").into()),
