@@ -516,11 +516,14 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         * 1.08;
     let mut chart = Chart::new(
         &format!(
-            "lowest Hessian eigenvalues of the ball ({} vertices{}), α_m = {ALPHA_M}",
+            "Hessian spectrum, {}-vertex ball{}, α_m = {ALPHA_M}",
             mesh.vertices.len(),
             if ctx.quick { ", quick" } else { "" }
         ),
-        Axis::lin(&format!("|γ̃_R| = |γ|/(μR), μ = {mu_pinned:.2} (pinned)")).range(0.0, xmax),
+        Axis::lin(&format!(
+            "|γ̃_R| = |γ|/(μR), μ = μ_pin = {mu_pinned:.2} (pinned boundary)"
+        ))
+        .range(0.0, xmax),
         Axis::lin("eigenvalue of the Hessian").range(-0.05 * ymax, ymax),
     );
     chart.legend = Legend::Outside;
@@ -542,7 +545,9 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         let xg = abs_gr(*g);
         let line = vec![(xg, -0.05 * ymax), (xg, ymax)];
         chart = chart.with(Series::dashed(
-            &format!("Eq. DispersionSphere l = 2: {name} ({xg:.2})"),
+            // The static l = 2 threshold of Eq. DispersionSphere with these μ and κ (short:
+            // the key beside the plot has about 35 characters).
+            &format!("l = 2: {} ({xg:.2})", name.replace("μ pinned", "μ_pin")),
             line,
             plot::color(8 + i),
         ));
@@ -563,6 +568,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
             RGBColor(0, 0, 0),
         ));
     }
-    plot::save(ctx, "", 1, 1, &[chart])?;
+    // Wider than one panel: the key outside names five thresholds.
+    plot::save_custom(ctx, "", (860, 460), &chart)?;
     Ok(())
 }
