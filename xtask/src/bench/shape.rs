@@ -9,7 +9,16 @@ use elastocap_shape::{
 };
 use std::time::Instant;
 
-fn row(method: &str, knob: &str, kv: f64, error: f64, kind: &str, s: f64, note: &str) -> Row {
+/// A row of the shape area (also the cylinder and cone benchmarks').
+pub(super) fn row(
+    method: &str,
+    knob: &str,
+    kv: f64,
+    error: f64,
+    kind: &str,
+    s: f64,
+    note: &str,
+) -> Row {
     Row::new("shape", method, knob, kv, error, kind, s, note)
 }
 

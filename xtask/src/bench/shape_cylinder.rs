@@ -1,6 +1,7 @@
 //! Error-vs-runtime benchmarks of feature sharpening (Fig. 1f): the cone height Z(z) against the
 //! quadrature order, Eq. CylinderStretch against mpmath, and the cusp fit against its window.
 
+use super::shape::row;
 use crate::bench::{BenchOpts, Row, time_per_call};
 use elastocap_shape::cylinder::{Cone, CylinderConvention, DEFAULT_ORDER, stretch};
 use serde_json::Value;
@@ -12,20 +13,6 @@ fn num(v: &Value) -> anyhow::Result<f64> {
     Ok(v.as_str()
         .ok_or_else(|| anyhow::anyhow!("reference numbers are strings"))?
         .parse()?)
-}
-
-fn row(
-    method: &str,
-    knob: &str,
-    knob_value: f64,
-    error: f64,
-    error_kind: &str,
-    seconds: f64,
-    note: &str,
-) -> Row {
-    Row::new(
-        "shape", method, knob, knob_value, error, error_kind, seconds, note,
-    )
 }
 
 pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
