@@ -94,12 +94,13 @@ fn hostile_material_and_activity_are_refused_by_name_or_relaxed_with_a_report() 
             }
         }
     }
-    // 5 fields × 12 values: NaN, ±∞ everywhere, negatives where not allowed...
-    assert!(
-        refused >= 25 && accepted >= 20,
-        "{refused} refused, {accepted} accepted"
+    // 5 fields × 12 values. Accepted: k_m ∈ {5e-324, 1e-300, 0.5, 1}; α_m, κ_m, B_m ∈ {−0, 0,
+    // 5e-324, 1e-300, 0.5, 1} each; λ_m ∈ {0.5, 1}. Every accepted one relaxes to finite values.
+    assert_eq!(
+        (refused, accepted, non_finite),
+        (36, 24, 0),
+        "refused, accepted, marked non-finite"
     );
-    eprintln!("{refused} refused, {accepted} accepted, {non_finite} marked non-finite");
 }
 
 #[test]
