@@ -42,6 +42,32 @@ fn big(v: Complex64) -> f64 {
     v.re.abs().max(v.im.abs())
 }
 
+/// The highest order `t' < t` whose pair `(j_t', j_{t'+1})` is `safe` (bisection; `safe` is
+/// monotone in the order there, as `|j_t|` decreases with `t` above `|z|`), with that pair;
+/// `None` if even order 0 is not safe.
+fn highest_safe<P: Copy>(
+    t: u32,
+    pair: &impl Fn(u32) -> P,
+    safe: &impl Fn(P) -> bool,
+) -> Option<(u32, P)> {
+    let p0 = pair(0);
+    if !safe(p0) {
+        return None;
+    }
+    let (mut lo, mut hi, mut plo) = (0u32, t, p0);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        let pm = pair(mid);
+        if safe(pm) {
+            lo = mid;
+            plo = pm;
+        } else {
+            hi = mid;
+        }
+    }
+    Some((lo, plo))
+}
+
 /// `j_l(z)` for `l = 0..out.len()`, written to `out` (see the module docs).
 ///
 /// ```
@@ -95,22 +121,10 @@ pub fn spherical_jn_orders_into(z: Complex64, out: &mut [Complex64]) {
             return;
         }
         // Bisection for the highest safe top order (|j_t| decreases with t above |z|).
-        let p0 = pair(0);
-        if !safe(p0) {
+        let Some((lo, plo)) = highest_safe(t, &pair, &safe) else {
             scalar(out, 0);
             return;
-        }
-        let (mut lo, mut hi, mut plo) = (0u32, t, p0);
-        while hi - lo > 1 {
-            let mid = lo + (hi - lo) / 2;
-            let pm = pair(mid);
-            if safe(pm) {
-                lo = mid;
-                plo = pm;
-            } else {
-                hi = mid;
-            }
-        }
+        };
         t = lo;
         p = plo;
         if (t as usize) + 2 <= lmax as usize {
@@ -235,22 +249,11 @@ pub fn spherical_jn_real_orders_into(x: f64, out: &mut [f64]) {
     let mut t = top;
     let mut p = pair(t);
     if !safe(p) {
-        let p0 = pair(0);
-        if !safe(p0) {
+        // Bisection for the highest safe top order (|j_t| decreases with t above |z|).
+        let Some((lo, plo)) = highest_safe(t, &pair, &safe) else {
             scalar(out, 0);
             return;
-        }
-        let (mut lo, mut hi, mut plo) = (0u32, t, p0);
-        while hi - lo > 1 {
-            let mid = lo + (hi - lo) / 2;
-            let pm = pair(mid);
-            if safe(pm) {
-                lo = mid;
-                plo = pm;
-            } else {
-                hi = mid;
-            }
-        }
+        };
         t = lo;
         p = plo;
         if (t as usize) + 2 <= lmax as usize {

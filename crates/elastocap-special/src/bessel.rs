@@ -479,15 +479,74 @@ fn in_scaled_parts(l: u32, x: f64) -> (f64, i64) {
 /// `(e^{-|Im z|} j_0(z), e^{-|Im z|} j_1(z))`.
 fn j01_scaled(z: Complex64) -> (Complex64, Complex64) {
     let ay = z.im.abs();
-    let em = (-2.0 * ay).exp();
-    let c = 0.5 * (1.0 + em);
-    let s = (-0.5 * (-2.0 * ay).exp_m1()).copysign(z.im);
+    // cosh/sinh scaled by e^{−|y|}: ½(1 ± e^{−2|y|}); beyond |y| = 20, e^{−2|y|} < 2^-57 and
+    // both round to exactly ½, so the two exponentials are skipped (identical results).
+    let (c, s) = if ay > 20.0 {
+        (0.5, 0.5f64.copysign(z.im))
+    } else {
+        let em = (-2.0 * ay).exp();
+        (
+            0.5 * (1.0 + em),
+            (-0.5 * (-2.0 * ay).exp_m1()).copysign(z.im),
+        )
+    };
     let (sx, cx) = z.re.sin_cos();
     let sin_s = Complex64::new(sx * c, cx * s);
     let cos_s = Complex64::new(cx * c, -sx * s);
-    let j0 = cdiv(sin_s, z);
-    let j1 = cdiv(j0 - cos_s, z);
+    if !(1e-300..=1e300).contains(&big_c(z)) {
+        // A reciprocal of the denominator could leave the normal range here.
+        let j0 = cdiv(sin_s, z);
+        return (j0, cdiv(j0 - cos_s, z));
+    }
+    // Both divisions by z share Smith's ratio and one reciprocal (one division, not six).
+    let by_z = SmithDiv::new(z);
+    let j0 = by_z.div(sin_s);
+    let j1 = by_z.div(j0 - cos_s);
     (j0, j1)
+}
+
+/// Division by a fixed `b` in Smith's form ([`cdiv`]) with the common denominator inverted
+/// once: each quotient costs four multiplications and two additions.
+struct SmithDiv {
+    re_major: bool,
+    r: f64,
+    inv_d: f64,
+}
+
+impl SmithDiv {
+    #[inline]
+    fn new(b: Complex64) -> Self {
+        if b.re.abs() >= b.im.abs() {
+            let r = b.im / b.re;
+            SmithDiv {
+                re_major: true,
+                r,
+                inv_d: 1.0 / (b.re + b.im * r),
+            }
+        } else {
+            let r = b.re / b.im;
+            SmithDiv {
+                re_major: false,
+                r,
+                inv_d: 1.0 / (b.re * r + b.im),
+            }
+        }
+    }
+    #[inline]
+    fn div(&self, a: Complex64) -> Complex64 {
+        let r = self.r;
+        if self.re_major {
+            Complex64::new(
+                (a.re + a.im * r) * self.inv_d,
+                (a.im - a.re * r) * self.inv_d,
+            )
+        } else {
+            Complex64::new(
+                (a.re * r + a.im) * self.inv_d,
+                (a.im * r - a.re) * self.inv_d,
+            )
+        }
+    }
 }
 
 /// Forward recurrence `j_{k+1} = (2k+1)/z j_k − j_{k−1}`; returns `(j_l, j_{l+1})` (scaled).

@@ -301,6 +301,20 @@ pub(crate) fn recip_dd(z: Complex64) -> (Complex64, Complex64) {
     (wh, wl)
 }
 
+/// `1/√(−w)` (principal branch, as [`csqrt`] gives it, signed zeros included) from
+/// `1/√w`: `√(−w) = −i√w` where `Im w` has a positive sign (`+0` included: then `−w` has
+/// `Im = −0`, below the cut) and `+i√w` where it has a negative sign.
+#[inline]
+fn inv_sqrt_neg(w: Complex64, inv_sqrt_w: Complex64) -> Complex64 {
+    if w.im.is_sign_positive() {
+        // 1/(−i√w) = i/√w
+        Complex64::new(-inv_sqrt_w.im, inv_sqrt_w.re)
+    } else {
+        // 1/(i√w) = −i/√w
+        Complex64::new(inv_sqrt_w.im, -inv_sqrt_w.re)
+    }
+}
+
 /// Screen limits: `|p|³/ν` and `|p|/ν` (see the module docs).
 const X_MAX: f64 = 0.012;
 const W_MAX: f64 = 0.02;
@@ -355,20 +369,11 @@ const MILLER_STEPS_PER_CBRT: f64 = 50.0;
 /// steps stay under 1.2e-14 on the reference points.
 const MILLER_COMPENSATED_L: u32 = 1500;
 
-/// `j_l(z)` (first quadrant) near the turning point: the Debye expansion at an order `m > l`
-/// where it holds, and the backward recurrence `f_{k−1} = (2k+1)/z f_k − f_{k+1}` from an
-/// order `M > m` down to `l`, normalised by `j_l = j_m f_l/f_m` (Miller's algorithm with an exact
-/// normalisation at `m`). The start ratio `f_{M+1}/f_M = z/(ν+R)` is only approximate; its
-/// error excites the solution that dies out towards lower orders, by `e^{−2(Re E_M − Re E_m)}`
-/// with `Re E_M − Re E_m ≥ 20` (so below 1e-17 at `m`), and the result carries only the
-/// recurrence's own rounding (`√(M−l)·ε`). `1/z` is used as a double-double, so no rounded
-/// `1/z` perturbs the argument.
-pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
-    let ok = |m: u32| match screen(m, z) {
-        Some((x, w)) => x <= X_MAX && w <= W_MAX && decay_rate(m, z) > min_rate(m),
-        None => false,
-    };
-    // Doubling, then bisection to within 1/8 of the bracket.
+/// The Miller start order: the lowest order `m > l` (to within 1/8 of `m − l`) where `ok(m)`
+/// holds, found by doubling `m − l` from 8 and then bisection; `None` beyond
+/// `MILLER_MAX_STEPS + MILLER_STEPS_PER_CBRT·ν^{1/3}` orders or past `u32::MAX`. The search
+/// assumes `ok` is monotone in `m` (true on the monotone side of the turning point).
+fn miller_start_order(l: u32, ok: impl Fn(u32) -> bool) -> Option<u32> {
     let max_steps =
         f64::from(MILLER_MAX_STEPS) + MILLER_STEPS_PER_CBRT * (f64::from(l) + 0.5).cbrt();
     let mut lo = l;
@@ -382,7 +387,7 @@ pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
             break m;
         }
         lo = m;
-        d *= 2;
+        d = d.checked_mul(2)?;
     };
     while hi - lo > 8 && (hi - lo) * 8 > hi - l {
         let mid = lo + (hi - lo) / 2;
@@ -392,7 +397,23 @@ pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
             lo = mid;
         }
     }
-    let m = hi;
+    Some(hi)
+}
+
+/// `j_l(z)` (first quadrant) near the turning point: the Debye expansion at an order `m > l`
+/// where it holds, and the backward recurrence `f_{k−1} = (2k+1)/z f_k − f_{k+1}` from an
+/// order `M > m` down to `l`, normalised by `j_l = j_m f_l/f_m` (Miller's algorithm with an exact
+/// normalisation at `m`). The start ratio `f_{M+1}/f_M = z/(ν+R)` is only approximate; its
+/// error excites the solution that dies out towards lower orders, by `e^{−2(Re E_M − Re E_m)}`
+/// with `Re E_M − Re E_m ≥ 20` (so below 1e-17 at `m`), and the result carries only the
+/// recurrence's own rounding (`√(M−l)·ε`). `1/z` is used as a double-double, so no rounded
+/// `1/z` perturbs the argument.
+pub(crate) fn miller_first_quadrant(l: u32, z: Complex64) -> Option<Complex64> {
+    let ok = |m: u32| match screen(m, z) {
+        Some((x, w)) => x <= X_MAX && w <= W_MAX && decay_rate(m, z) > min_rate(m),
+        None => false,
+    };
+    let m = miller_start_order(l, ok)?;
     let rate = decay_rate(m, z);
     let top = m.checked_add((20.0 / rate).ceil() as u32 + 2)?;
     let (jm, y) = parts(m, z)?;
@@ -545,15 +566,22 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     };
     let r = Complex64::new(r_re.hi + r_re.lo, r_im.hi + r_im.lo);
     let zr = z * r;
-    let mut sum = (se + so) / csqrt(zr);
-    if e_im.hi > 0.0 && e_re.hi < 1.0 {
-        // e^{2E} S₋/√(−zR), |e^{2E}| < 1.
-        let (s2, c2) = (2.0 * e_im.hi).sin_cos();
-        let m2 = (2.0 * e_re.hi).exp() * (1.0 + 2.0 * e_re.lo);
-        let ph2 = Complex64::new(c2, s2) * Complex64::new(1.0, 2.0 * e_im.lo);
-        sum += ph2 * m2 * (se - so) / csqrt(-zr);
-    }
+    // 1/√(zR) once; √(−zR) = ±i√(zR) (the principal branch of each), so the second term
+    // needs no second square root.
+    let sq = csqrt(zr);
+    let inv_sq = sq.conj() * (1.0 / sq.norm_sqr());
+    let mut sum = (se + so) * inv_sq;
     let (s1, c1) = (-e_im.hi).sin_cos();
+    // The Stokes-switched term e^{2E} S₋/√(−zR) is below 2^-56 of the first where
+    // 2 Re E < −39, so it is skipped there (this also keeps exp away from underflow).
+    if e_im.hi > 0.0 && e_re.hi < 1.0 && 2.0 * e_re.hi > -39.0 {
+        // e^{2iIm E} = conj(e^{−iIm E})²: one sin_cos for both phases (rounding ~2ε).
+        let u = Complex64::new(c1, -s1);
+        let m2 = (2.0 * e_re.hi).exp() * (1.0 + 2.0 * e_re.lo);
+        let ph2 = (u * u) * Complex64::new(1.0, 2.0 * e_im.lo);
+        let inv_sq_neg = inv_sqrt_neg(zr, inv_sq);
+        sum += ph2 * m2 * (se - so) * inv_sq_neg;
+    }
     let ph = Complex64::new(c1, s1) * Complex64::new(1.0 - e_re.lo, -e_im.lo);
     Some((sum * ph * 0.5, -e_re.hi))
 }
@@ -695,30 +723,7 @@ pub(crate) fn miller_real(l: u32, x: f64) -> Option<f64> {
         let w = ap / nu;
         ap * ap * w <= X_MAX && w <= W_MAX && rate(m) > min_rate(m)
     };
-    let max_steps =
-        f64::from(MILLER_MAX_STEPS) + MILLER_STEPS_PER_CBRT * (f64::from(l) + 0.5).cbrt();
-    let mut lo = l;
-    let mut d = 8u32;
-    let mut hi = loop {
-        let m = l.checked_add(d)?;
-        if f64::from(d) > max_steps {
-            return None;
-        }
-        if ok(m) {
-            break m;
-        }
-        lo = m;
-        d *= 2;
-    };
-    while hi - lo > 8 && (hi - lo) * 8 > hi - l {
-        let mid = lo + (hi - lo) / 2;
-        if ok(mid) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    let m = hi;
+    let m = miller_start_order(l, ok)?;
     let top = m.checked_add((20.0 / rate(m)).ceil() as u32 + 2)?;
     let (jm, y) = parts_real(m, x)?;
     let nu1 = f64::from(top) + 1.5;
@@ -862,4 +867,32 @@ pub(crate) fn re_e(m: u32, z: Complex64) -> f64 {
     let d = Complex64::new((nu - z.re) * (nu + z.re) + z.im * z.im, -2.0 * z.re * z.im);
     let r = sqrt_lower(d.re, d.im);
     nu * ((r + nu) / z).norm().ln() - r.re
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `inv_sqrt_neg` is `1/csqrt(−w)` to rounding, on every side of the cut and for signed
+    /// zeros, so the shared square root changes no branch of the second Debye term.
+    #[test]
+    fn inv_sqrt_neg_matches_the_principal_branch() {
+        let vals = [-3.5, -1.0, -0.0, 0.0, 1e-100, 0.25, 2.0, 1e10];
+        for &a in &vals {
+            for &b in &vals {
+                let w = Complex64::new(a, b);
+                if w.norm() == 0.0 {
+                    continue;
+                }
+                let s = csqrt(w);
+                let inv = s.conj() * (1.0 / s.norm_sqr());
+                let want = Complex64::new(1.0, 0.0) / csqrt(-w);
+                let got = inv_sqrt_neg(w, inv);
+                assert!(
+                    (got - want).norm() <= 4.0 * f64::EPSILON * want.norm(),
+                    "w = {w}: {got} vs {want}"
+                );
+            }
+        }
+    }
 }

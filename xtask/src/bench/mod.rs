@@ -146,6 +146,7 @@ pub mod python {
         let imports: Vec<&str> = packages.iter().map(|p| p.1).collect();
         let has = Command::new(&py)
             .args(["-c", &format!("import {}", imports.join(", "))])
+            .stderr(std::process::Stdio::null())
             .status()?
             .success();
         if !has {

@@ -122,6 +122,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
             }
         }
     }
+    rows.extend(target_rows(&best));
     rows.extend(best);
     rows.extend(batch_rows(budget, &pts));
 
@@ -453,6 +454,53 @@ fn jn_rows(opts: &BenchOpts, budget: f64, pts: &[JnPoint]) -> Vec<Row> {
         }
     }
     rows
+}
+
+/// Issue 14's targets, per regime, read off the rows of one run: our time per element against
+/// SciPy's (at least 3× faster) and complex-bessel's (faster), and our worst relative error
+/// (at most 2e-14). A regime whose comparison rows are missing (no `--python`) says so.
+fn target_rows(rows: &[Row]) -> Vec<Row> {
+    const SPEEDUP: f64 = 3.0;
+    const MAX_ERR: f64 = 2e-14;
+    let find = |method: &dyn Fn(&str) -> bool, reg: &str| {
+        rows.iter()
+            .find(|r| method(&r.method) && r.note.starts_with(reg))
+    };
+    REGIMES
+        .iter()
+        .filter_map(|&reg| {
+            let ours = find(&|m| m == "spherical_jn", reg)?;
+            let scipy = find(&|m| m.starts_with("scipy.special.spherical_jn"), reg);
+            let amos = find(&|m| m.starts_with("complex-bessel"), reg);
+            let vs_scipy = scipy.map(|r| r.seconds / ours.seconds);
+            let vs_amos = amos.map(|r| r.seconds / ours.seconds);
+            let fmt = |v: Option<f64>| v.map_or("not measured".to_string(), |v| format!("{v:.2}×"));
+            let met = vs_scipy.is_some_and(|v| v >= SPEEDUP)
+                && vs_amos.is_some_and(|v| v > 1.0)
+                && ours.error <= MAX_ERR;
+            Some(row(
+                "spherical_jn speed-up (SciPy time / ours)",
+                "SciPy/ours",
+                vs_scipy.unwrap_or(f64::NAN),
+                ours.error,
+                "our max rel err vs mpmath (away from zeros)",
+                ours.seconds,
+                &format!(
+                    "{reg}; complex-bessel/ours {}; SciPy/ours {}; target ≥ {SPEEDUP}× SciPy, \
+                     faster than complex-bessel, error ≤ {MAX_ERR:.0e}: {}",
+                    fmt(vs_amos),
+                    fmt(vs_scipy),
+                    if met {
+                        "met"
+                    } else if vs_scipy.is_none() {
+                        "SciPy not run (--python)"
+                    } else {
+                        "not met"
+                    }
+                ),
+            ))
+        })
+        .collect()
 }
 
 /// The batch API: all orders `0..=l+40` at each reference `z` (the reference order reached by
