@@ -13,8 +13,8 @@
 //!     pub scene: String,
 //! }
 //!
-//! impl crate::cli::Run for RunArgs {
-//!     fn run(&self, _global: &crate::cli::Global) -> anyhow::Result<crate::Output> {
+//! impl crate::command::Run for RunArgs {
+//!     fn run(&self, _global: &crate::command::Global) -> anyhow::Result<crate::Output> {
 //!         let json = serde_json::json!({ "command": "run", "scene": self.scene });
 //!         Ok(crate::Output::new(format!("ran {}\n", self.scene), json))
 //!     }
@@ -42,6 +42,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use crate::Output;
+pub use crate::command::{Global, Run};
 use crate::error::{ArgError, SceneError};
 use crate::quick;
 
@@ -65,14 +66,6 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// Options of every subcommand (accepted before or after it).
-#[derive(Debug, Clone, Default, clap::Args)]
-pub struct Global {
-    /// Print one JSON object (named fields, units) instead of text
-    #[arg(long, global = true)]
-    pub json: bool,
-}
-
 /// The subcommands; each variant's doc comment is its line in `elastocap --help`.
 #[derive(Debug, Subcommand)]
 pub enum Command {
@@ -92,13 +85,6 @@ pub enum Command {
     Merge(crate::run::merge::MergeArgs),
     /// Write (and with --submit, submit) a Slurm job array running a grid's shards, and its merge
     Slurm(crate::run::slurm::SlurmArgs),
-}
-
-/// A runnable subcommand: computes its result and returns it as text and JSON.
-pub trait Run {
-    /// Runs the subcommand. Reject bad argument values with an [`ArgError`] (exit status 2);
-    /// anything else that fails is a runtime error (exit status 1).
-    fn run(&self, global: &Global) -> anyhow::Result<Output>;
 }
 
 impl Command {

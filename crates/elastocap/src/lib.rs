@@ -51,6 +51,7 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod command;
 pub mod error;
 pub mod measure;
 pub mod output;

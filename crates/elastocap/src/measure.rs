@@ -28,7 +28,7 @@ use elastocap_springs::{Conventions, Material, Model};
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 use crate::error::{SceneError, flags};
 use crate::run::atomic;
 use crate::run::scene::{

@@ -19,13 +19,7 @@ use std::collections::{BTreeMap, BTreeSet};
 /// Cycles kept until their owners break them: package, the parent module (`""` for the crate
 /// root), the modules of the cycle (sorted, comma-separated), why. An entry that no longer
 /// matches a cycle is itself a violation, so the list only shrinks.
-pub const ALLOW: &[(&str, &str, &str, &str)] = &[(
-    "elastocap",
-    "",
-    "cli, measure, quick, run",
-    "the command-line types (`cli::Global`, `cli::Run`) live beside the dispatcher that \
-         calls `quick` and `run`; to move into a `cli` leaf both sides use",
-)];
+pub const ALLOW: &[(&str, &str, &str, &str)] = &[];
 
 /// A cycle among the children of `parent`, with its message.
 #[derive(Clone, Debug)]

@@ -15,7 +15,7 @@ use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use serde_json::json;
 
 use crate::Output;
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 use crate::error::{Flag, flags};
 use crate::output::{json_num, num};
 

@@ -12,7 +12,7 @@ use elastocap_dispersion::planar::{self, Params, Tension};
 use serde_json::json;
 
 use crate::Output;
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 use crate::error::{Flag, flags};
 use crate::output::{json_num, num};
 

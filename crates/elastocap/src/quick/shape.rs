@@ -13,7 +13,7 @@ use elastocap_shape::{MinimaOptions, MooneyRivlinEllipsoid, Shape};
 use serde_json::json;
 
 use crate::Output;
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 use crate::error::{Flag, flags};
 use crate::output::{json_num, num, pad};
 

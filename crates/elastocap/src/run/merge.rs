@@ -14,7 +14,7 @@ use super::grid::{self, GridFile, RunStatus};
 use super::state::{self, Refused};
 use super::{atomic, is_step_file};
 use crate::Output;
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 
 /// Arguments of `elastocap merge`.
 #[derive(Debug, Args)]

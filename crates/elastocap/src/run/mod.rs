@@ -54,7 +54,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 use crate::error::SceneError;
 use crate::{ArgError, Output};
 use grid::{Grid, RunStatus, Shard};

@@ -17,7 +17,7 @@ use clap::Args;
 use serde_json::json;
 
 use super::{atomic, load_scene};
-use crate::cli::{Global, Run};
+use crate::command::{Global, Run};
 use crate::{ArgError, Output};
 
 /// Arguments of `elastocap slurm`.
