@@ -2,13 +2,13 @@
 //! elastocapillary half space", and "Modifications to active elastocapillarity").
 //!
 //! # Units and notation
-//! Everything is in the units of Eq. (nondim1) of the paper: lengths in $l_\gamma = |\gamma|/\mu$,
+//! Everything is in the units of Eq. nondim1 of the paper: lengths in $l_\gamma = |\gamma|/\mu$,
 //! times in $\tau_\gamma = l_\gamma/\sqrt{\mu/\rho}$, so $\tilde q_\gamma = q l_\gamma$
 //! (`q_gamma`), $\tilde\omega_\gamma = \omega\tau_\gamma$, $\tilde\kappa_\gamma = \kappa\mu^2/|\gamma|^3$
 //! (`kappa_gamma`). Velocities are in units of the shear speed $c_T = \sqrt{\mu/\rho}$.
 //!
 //! # The method
-//! Eq. (DispersionDimensionless),
+//! Eq. DispersionDimensionless,
 //! $$\tilde\omega^2 - \frac{4\tilde q^2\tilde\alpha}{\tilde q + \tilde\alpha} - \operatorname{sgn}(\gamma)\,\tilde q^3 - \tilde\kappa\tilde q^5 = 0,\qquad \tilde\alpha = \sqrt{\tilde q^2 - \tilde\omega^2},$$
 //! is solved for the decay rate instead of the frequency. With $a = \tilde\alpha/\tilde q$ (so
 //! $\tilde\omega^2 = \tilde q^2(1-a^2)$) and the surface stiffness
@@ -66,7 +66,7 @@ impl Tension {
     }
 }
 
-/// Parameters of the incompressible planar half-space, Eq. (DispersionDimensionless).
+/// Parameters of the incompressible planar half-space, Eq. DispersionDimensionless.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// Sign of γ.
@@ -92,7 +92,7 @@ pub struct Root {
     pub p: f64,
     /// Newton iterations used.
     pub iterations: usize,
-    /// |Eq. (DispersionDimensionless)| at the root, relative to its largest term.
+    /// |Eq. DispersionDimensionless| at the root, relative to its largest term.
     pub residual: f64,
 }
 
@@ -254,7 +254,7 @@ impl Params {
     }
 
     /// Surface stiffness $p = \operatorname{sgn}\gamma\,\tilde q + \tilde\kappa\tilde q^3$: the surface
-    /// terms of Eq. (DispersionDimensionless) divided by $\tilde q^2$.
+    /// terms of Eq. DispersionDimensionless divided by $\tilde q^2$.
     pub fn stiffness(&self, q_gamma: f64) -> f64 {
         self.tension.sign() * q_gamma + self.kappa_gamma * q_gamma.powi(3)
     }
@@ -275,7 +275,7 @@ impl Params {
         cubic_q_root(self.kappa_gamma, self.tension.sign(), 1.0, 1e-16)
     }
 
-    /// The decaying surface-wave root of Eq. (DispersionDimensionless) at `q_gamma`, with a report.
+    /// The decaying surface-wave root of Eq. DispersionDimensionless at `q_gamma`, with a report.
     ///
     /// Errors: [`Error::InvalidParameter`] for q̃ ≤ 0 or NaN and bad parameters;
     /// [`Error::NoDecayingRoot`] (with the cutoff) for $p(\tilde q) \ge 1$.
@@ -418,7 +418,7 @@ fn dp_dq(par: &Params, q: f64) -> f64 {
     par.tension.sign() + 3.0 * ((par.kappa_gamma * q) * q)
 }
 
-/// Eq. (DispersionDimensionless) evaluated directly (real arithmetic, $\tilde\omega^2 \le \tilde q^2$),
+/// Eq. DispersionDimensionless evaluated directly (real arithmetic, $\tilde\omega^2 \le \tilde q^2$),
 /// relative to its largest term: the independent check of a returned root.
 pub fn residual(tension: Tension, kappa_gamma: f64, q_gamma: f64, omega2: f64) -> f64 {
     let q = q_gamma;
@@ -437,9 +437,9 @@ pub fn residual(tension: Tension, kappa_gamma: f64, q_gamma: f64, omega2: f64) -
     terms.iter().sum::<f64>().abs() / scale
 }
 
-/// $\tilde\omega$ of the active half-space (sgn γ = −1), default tolerance: the contract.
+/// $\tilde\omega$ of the active half-space (sgn γ = −1), at the default tolerance.
 ///
-/// Eq. (DispersionDimensionless) of the paper with sgn γ = −1; see the [module docs](self) for the
+/// Eq. DispersionDimensionless of the paper with sgn γ = −1; see the [module docs](self) for the
 /// method. Real and positive when stable, $i\sigma$ when unstable; [`Error::NoDecayingRoot`] beyond the
 /// leaky cutoff; [`Error::InvalidParameter`] for q̃ ≤ 0, κ̃ < 0 or NaN.
 ///
@@ -457,7 +457,7 @@ pub fn omega(q_gamma: f64, kappa_gamma: f64) -> Result<Complex64, Error> {
 }
 
 /// The critical point $(\tilde q^*_\gamma, \tilde\kappa^*_\gamma)$ where the active half-space first goes
-/// unstable, Eq. (qkcrit) of the paper (3, 1/27), computed from Eq. (zeros).
+/// unstable, Eq. qkcrit of the paper (3, 1/27), computed from Eq. zeros.
 ///
 /// The static root $\tilde\omega = 0$ ($e = 0$) needs $g(0) = 4 + 2p = 0$, i.e. $p_0 = -2$; the
 /// threshold is the double root of $\tilde\kappa\tilde q^3 - \tilde q - p_0 = 0$ with
@@ -478,7 +478,7 @@ pub(crate) fn critical_point_for(p0: f64) -> (f64, f64) {
 }
 
 /// The unstable band $[\tilde q_1, \tilde q_2]$ of the active half-space: the roots of
-/// $\tilde\kappa\tilde q^3 - \tilde q + 2 = 0$ (Eq. (zeros)), where $\tilde\omega^2 < 0$ in between.
+/// $\tilde\kappa\tilde q^3 - \tilde q + 2 = 0$ (Eq. zeros), where $\tilde\omega^2 < 0$ in between.
 /// `None` for $\tilde\kappa \ge \tilde\kappa^*$; $\tilde q_2 = \infty$ for $\tilde\kappa = 0$.
 ///
 /// ```

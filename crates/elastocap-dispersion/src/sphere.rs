@@ -3,15 +3,15 @@
 //! surface carries a (possibly negative) tension and a bending modulus.
 //!
 //! # Units and notation
-//! R units (the variables after Eq. (DispersionSphere)): $\tilde\gamma_R = \gamma/(\mu R)$
+//! R units (the variables after Eq. DispersionSphere): $\tilde\gamma_R = \gamma/(\mu R)$
 //! (`gamma_r`, negative for activity), $\tilde\kappa_R = \kappa/(\mu R^3)$ (`kappa_r`),
 //! $\tilde c_0 = c_0 R$ (`c0_r`), $\tilde\omega_R = \omega R\sqrt{\rho/\mu}$, polar number $l$,
 //! radial order $s = 1, 2, \dots$. Bending and spontaneous curvature enter only through the
-//! effective tension of Eq. (SphericalGammaShift2),
+//! effective tension of Eq. SphericalGammaShift2,
 //! $$\Gamma = \tilde\gamma_R + 2\tilde\kappa_R\tilde c_0(2+\tilde c_0) + \tilde\kappa_R\, l(l+1).$$
 //!
 //! # The method
-//! Eq. (DispersionSphere) simplifies to
+//! Eq. DispersionSphere simplifies to
 //! $\omega A\, j_l(\omega) - 2B\, j_{l+1}(\omega) = 0$ with
 //! $A = \omega^2 - 2(l-1)(2l+1) - \Gamma L$, $B = \omega^2 - L(2+\Gamma)$, $L = l(l-1)(l+2)$.
 //! With $j_l(\omega) = \omega^l/(2l+1)!!\;{}_0F_1(;l+3/2;-\omega^2/4)$ the trivial factor
@@ -50,7 +50,7 @@
 //! # Beyond the paper
 //! The compressible droplet (finite bulk modulus, longitudinal and transverse potentials):
 //! [`compressible_relation`], [`compressible_critical_tension`] (closed form) and
-//! [`compressible_mode`]; it reduces to Eq. (DispersionSphere) as $B/\mu \to \infty$ at rate
+//! [`compressible_mode`]; it reduces to Eq. DispersionSphere as $B/\mu \to \infty$ at rate
 //! $\mu/B$.
 
 use num_complex::Complex64;
@@ -106,11 +106,11 @@ impl Droplet {
         check_finite("c0_r", self.c0_r)
     }
 
-    /// The effective tension of mode $l$, Eq. (SphericalGammaShift2) of the paper:
+    /// The effective tension of mode $l$, Eq. SphericalGammaShift2 of the paper:
     /// $\Gamma = \tilde\gamma_R + 2\tilde\kappa_R\tilde c_0(2+\tilde c_0) + \tilde\kappa_R l(l+1)$.
     ///
-    /// The shift is the coefficient of $-2\,\delta H$ in Eq. (SphericalStressMatch); the printed
-    /// Eq. (SphericalGammaShift) has the opposite overall sign (see `docs/paper-corrections.md`).
+    /// The shift is the coefficient of $-2\,\delta H$ in Eq. SphericalStressMatch; the printed
+    /// Eq. SphericalGammaShift has the opposite overall sign (see `docs/paper-corrections.md`).
     ///
     /// ```
     /// use elastocap_dispersion::sphere::Droplet;
@@ -249,7 +249,7 @@ fn omega_of(x: f64) -> Complex64 {
     }
 }
 
-/// The $s = 1$ frequency $\tilde\omega_R$ of mode $l$ of the droplet, Eq. (DispersionSphere) of
+/// The $s = 1$ frequency $\tilde\omega_R$ of mode $l$ of the droplet, Eq. DispersionSphere of
 /// the paper, with $\Gamma = \tilde\gamma_R + \tilde\kappa_R l(l+1)$ (no spontaneous curvature).
 ///
 /// Real and positive when stable; $i\sigma$, $\sigma > 0$, when unstable ($\tilde\gamma_R$ below
@@ -276,8 +276,8 @@ pub fn omega(l: u32, gamma_r: f64, kappa_r: f64) -> Result<Complex64, Error> {
     .omega)
 }
 
-/// Mode $(l, s)$ of a droplet: Eq. (DispersionSphere) of the paper with the effective tension of
-/// Eq. (SphericalGammaShift2) ([`Droplet::effective_tension`]).
+/// Mode $(l, s)$ of a droplet: Eq. DispersionSphere of the paper with the effective tension of
+/// Eq. SphericalGammaShift2 ([`Droplet::effective_tension`]).
 ///
 /// ```
 /// use elastocap_dispersion::sphere::{Droplet, SolveOptions, mode};
@@ -415,7 +415,7 @@ fn solve_higher(k: &Consts, s: u32, gamma_eff: f64, opts: &SolveOptions) -> Resu
 
 /// The edges $P_1 < \dots < P_n$ (in $\tilde\omega_R^2$) of the radial branches of mode $l$: branch
 /// $s$ occupies $(P_{s-1}, P_s)$ for every $\Gamma$ (see the module docs). They are the positive
-/// zeros of $\omega j_l(\omega) - 2j_{l+1}(\omega)$, where $\Phi_l$ of Eq. (DispersionSphere) of the
+/// zeros of $\omega j_l(\omega) - 2j_{l+1}(\omega)$, where $\Phi_l$ of Eq. DispersionSphere of the
 /// paper has its poles.
 ///
 /// ```
@@ -439,7 +439,7 @@ pub fn branch_edges(l: u32, n: usize) -> Result<Vec<f64>, Error> {
 }
 
 /// $\Phi_l(x)$: the effective tension $\Gamma$ at which $x = \tilde\omega_R^2$ solves
-/// Eq. (DispersionSphere) of the paper, the explicit inverse of the dispersion relation.
+/// Eq. DispersionSphere of the paper, the explicit inverse of the dispersion relation.
 ///
 /// Increasing in $x$ between the branch edges ([`branch_edges`]); at an edge it has a pole (the
 /// value there is huge or $\pm\infty$, never NaN). Any finite real $x$.
@@ -455,7 +455,7 @@ pub fn tension_of_omega2(l: u32, omega2: f64, form: Form) -> Result<f64, Error> 
     tension_of(&Consts::new(l), omega2, form)
 }
 
-/// The reduced relation $D(x)$, Eq. (DispersionSphere) of the paper divided by the trivial factor
+/// The reduced relation $D(x)$, Eq. DispersionSphere of the paper divided by the trivial factor
 /// $\tilde\omega^{l+1}/(2l+1)!!$: $D(x) = (2l+3)A f_l(x) - 2Bf_{l+1}(x)$, entire and real in
 /// $x = \tilde\omega_R^2$, with $f_l = {}_0F_1(;l+3/2;-x/4)$ from `elastocap_special::hyp0f1`.
 ///
@@ -490,7 +490,7 @@ pub fn reduced_relation(l: u32, omega2: f64, gamma_eff: f64) -> Result<f64, Erro
     }
 }
 
-/// Eq. (DispersionSphere) of the paper exactly as printed, for complex $\tilde\omega_R$:
+/// Eq. DispersionSphere of the paper exactly as printed, for complex $\tilde\omega_R$:
 /// $\tilde\omega[2+\tilde\omega^2 - l^3\Gamma + 2l(1+\Gamma) - l^2(4+\Gamma)]j_l(\tilde\omega)
 ///  - 2[\tilde\omega^2 + l(2+\Gamma)(2-l-l^2)]j_{l+1}(\tilde\omega)$.
 ///
@@ -622,10 +622,10 @@ pub fn first_unstable_mode(kappa_r: f64) -> Result<(u32, f64), Error> {
     Ok((l, threshold_gamma(l, kappa_r)?))
 }
 
-/// Maps the half-space variables of Eq. (nondim1) to the sphere's at polar number $l$ (with
+/// Maps the half-space variables of Eq. nondim1 to the sphere's at polar number $l$ (with
 /// $l = qR$): $\tilde\gamma_R = -\tilde q_\gamma/l$, $\tilde\kappa_R = \tilde\kappa_\gamma\tilde
 /// q_\gamma^3/l^3$; then $\tilde\omega_\gamma = \tilde\omega_R\,\tilde q_\gamma/l$. As $l \to \infty$
-/// the sphere's $s = 1$ mode tends to the planar surface wave of Eq. (DispersionDimensionless).
+/// the sphere's $s = 1$ mode tends to the planar surface wave of Eq. DispersionDimensionless.
 ///
 /// ```
 /// use elastocap_dispersion::sphere::planar_scaling;

@@ -28,6 +28,9 @@
 //! energy; [`TetMesh::write_vtu`], [`TetMesh::read_vtu`] and [`TetMesh::read_msh`] move meshes
 //! to and from ParaView, meshio, gmsh and TetGen (via gmsh or meshio).
 //!
+//! Re-exports: every item is at the crate root and the modules are private, except the small
+//! `[f64; 3]` helpers ([`vec3`]), a namespace other crates may share.
+//!
 //! ```
 //! let mesh = elastocap_mesh::ball(1.0, 0.3, 7).unwrap();
 //! let topo = mesh.topology().unwrap();

@@ -35,7 +35,7 @@ pub struct Topology {
     /// The tetrahedron each boundary triangle belongs to.
     pub surface_triangle_tet: Vec<usize>,
     /// Pairs of boundary triangles sharing an edge (indices into `surface_triangles`), one per
-    /// surface edge: the plaquette pairs α, β of the bending energy, Eq. (DiscreteBending).
+    /// surface edge: the plaquette pairs α, β of the bending energy, Eq. DiscreteBending.
     pub triangle_pairs: Vec<[usize; 2]>,
     /// The surface edge shared by each pair in `triangle_pairs` (index into `edges`).
     pub pair_edge: Vec<usize>,

@@ -15,6 +15,8 @@
 //! Bitmaps are drawn through [`MarkAware`], which puts combining diacritics (the tilde of `γ̃`,
 //! `κ̃`, `q̃`) over their letter; SVG text is left to the viewer's text layout.
 //!
+//! Re-exports: every item is at the crate root and the modules are private.
+//!
 //! ```no_run
 //! use elastocap_plot::{Axis, Chart, Series, color};
 //! use std::path::Path;

@@ -32,7 +32,7 @@ use crate::Error;
 /// Exponent of the thin-cylinder law λ ∝ (l_γ/ρ)^{2/3} (Methods, below Eq. CylinderStretch).
 pub const THIN_CYLINDER_EXPONENT: f64 = 2.0 / 3.0;
 
-/// Exponent of the cusp law Z ∝ R^{1/4}, Eq. (cusp) of the paper.
+/// Exponent of the cusp law Z ∝ R^{1/4}, Eq. cusp of the paper.
 pub const CUSP_EXPONENT: f64 = 0.25;
 
 /// Which cylinder elastic energy the minimisation uses.
@@ -97,7 +97,7 @@ pub fn cylinder_energy(convention: CylinderConvention, gamma_over_mu_rho: f64, l
         * (k * (lambda * lambda + 2.0 / lambda - 3.0) + 2.0 * gamma_over_mu_rho * lambda.sqrt())
 }
 
-/// Eq. (CylinderStretch) of the paper, as printed: λ = [−γ/(4μρ) + √(1 + (γ/(4μρ))²)]^{2/3}.
+/// Eq. CylinderStretch of the paper, as printed: λ = [−γ/(4μρ) + √(1 + (γ/(4μρ))²)]^{2/3}.
 ///
 /// Input g = γ/(μρ), either sign (γ < 0 stretches, λ > 1). Uses the paper's energy
 /// E_elastic = 2πμρ²[(1/λ − 1) + (λ² − 1)/2], which is **twice** the standard neo-Hookean energy
@@ -159,7 +159,7 @@ pub(crate) fn stretch_of_x(x: f64) -> f64 {
     if x > 0.0 { 1.0 / t_pow } else { t_pow }
 }
 
-/// The thin-cylinder limit |γ|/μ ≫ ρ of Eq. (CylinderStretch) for γ < 0: λ ≈ (2c·l_γ/ρ)^{2/3}.
+/// The thin-cylinder limit |γ|/μ ≫ ρ of Eq. CylinderStretch for γ < 0: λ ≈ (2c·l_γ/ρ)^{2/3}.
 ///
 /// l_γ = |γ|/μ. The paper states λ ~ (l_γ/ρ)^{2/3}; the exact prefactor is 2^{−2/3} for the paper's
 /// energy (c = 1/4) and 1 for the standard one (c = 1/2). Relative error of the limit

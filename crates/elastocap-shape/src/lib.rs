@@ -6,7 +6,7 @@
 //! - [`StrainEnergy`]: incompressible strain-energy densities over μ in the invariants and
 //!   principal stretches of a uniaxial stretch ([`NeoHookean`], [`MooneyRivlin`], [`Gent`]; any
 //!   other model plugs in by implementing the trait).
-//! - [`Ellipsoid`] (and the contract's [`MooneyRivlinEllipsoid`], [`GentEllipsoid`]):
+//! - [`Ellipsoid`] (and its two named forms [`MooneyRivlinEllipsoid`], [`GentEllipsoid`]):
 //!   $\tilde F(\lambda) = F/(\mu R^3) = \frac{4\pi}{3}W(\lambda) + \tilde\gamma_R\tilde A(\lambda_0\lambda) +
 //!   \tilde\kappa_R\tilde F_\mathrm{bend}(\lambda_0\lambda)$ (Methods normalisation, Eqs. Fel,
 //!   AEllipsoid, Fbend); the stress-free body is an ellipsoid of stretch λ₀, elasticity sees λ,
@@ -16,6 +16,9 @@
 //!   Mooney–Rivlin, [`gent_critical_point`], [`critical_point_along`] for any family.
 //! - [`MinimaReport`]: every local minimum on $[\lambda_{lo}, \lambda_{hi}]$, classified as
 //!   [`Shape`]; [`phase_grid`] and [`transition_lines`] for phase diagrams.
+//!
+//! Re-exports: every item is at the crate root and the modules are private, except the
+//! feature-sharpening models, their own namespace ([`cylinder`]).
 #![warn(missing_docs)]
 
 mod critical;

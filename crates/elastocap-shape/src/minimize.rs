@@ -11,7 +11,7 @@ use crate::material::StrainEnergy;
 use crate::tps::Tps;
 use crate::{Ellipsoid, Error, GentEllipsoid, MooneyRivlinEllipsoid};
 
-/// Settings of the minimiser; `Default` is the contract's interval $[0.02, 50]$.
+/// Settings of the minimiser; `Default` searches the interval $[0.02, 50]$.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MinimaOptions {
     /// Lower end of the search interval in $\lambda$ (clipped to the material's domain).

@@ -103,7 +103,7 @@ fn nan_c() -> Complex64 {
 /// Spherical Bessel function of the first kind `j_l(z)` for complex `z`.
 ///
 /// `j_l(z) = √(π/(2z)) J_{l+1/2}(z) = z^l/(2l+1)!! · ₀F₁(; l+3/2; −z²/4)`, the radial
-/// function of Eq. (DispersionSphere) of the paper (`j_l(ω̃_R)`, `j_{l+1}(ω̃_R)`).
+/// function of Eq. DispersionSphere of the paper (`j_l(ω̃_R)`, `j_{l+1}(ω̃_R)`).
 ///
 /// Valid for every `l ≥ 0` and every complex `z`; relative error ≤ 2e-14 against 40-digit
 /// references for `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`, `|Im z| ≤ 700` away from zeros, and for
@@ -266,7 +266,7 @@ fn debye_any(l: u32, z: Complex64) -> Option<Complex64> {
 ///
 /// Evaluated by the continued fraction
 /// `j_{l+1}/j_l = z/((2l+3) − z²/((2l+5) − z²/((2l+7) − …)))` (modified Lentz), which never
-/// overflows even when `j_l` itself does; it is the quantity entering Eq. (DispersionSphere)
+/// overflows even when `j_l` itself does; it is the quantity entering Eq. DispersionSphere
 /// after division by `j_l`. Finite wherever `j_l(z) ≠ 0`; at a zero of `j_l` a huge value
 /// (~1e300) is returned. `0` at `z = 0`; NaN in gives NaN out.
 ///
@@ -393,7 +393,7 @@ pub fn spherical_jn_real(l: u32, x: f64) -> f64 {
 /// Modified spherical Bessel function of the first kind `i_l(x)` for real `x`.
 ///
 /// `i_l(x) = √(π/(2x)) I_{l+1/2}(x) = (−i)^l j_l(i x) = x^l/(2l+1)!! · ₀F₁(; l+3/2; x²/4)`:
-/// the radial function of Eq. (DispersionSphere) for unstable modes `ω̃_R = iσ`.
+/// the radial function of Eq. DispersionSphere for unstable modes `ω̃_R = iσ`.
 /// Grows like `e^{|x|}/(2|x|)`; overflows to `inf` only for `|x| ≳ 716`. See
 /// [`spherical_in_scaled`] for the overflow-free form. `i_l(−x) = (−1)^l i_l(x)`; NaN in gives NaN out.
 ///

@@ -1,6 +1,6 @@
 //! Removable-singularity-safe building blocks of the ellipsoid closed forms.
 //!
-//! Eq. (AEllipsoid) contains `arcsin(e)/e` with `e² = s = 1 − λ^{−3}`; Eq. (Fbend) contains
+//! Eq. AEllipsoid contains `arcsin(e)/e` with `e² = s = 1 − λ^{−3}`; Eq. Fbend contains
 //! `artanh(√s)/√s` with `s = 1 − λ³`. For `λ < 1` the eccentricity is imaginary (`s < 0`,
 //! `arcsin → arsinh`), for `λ > 1` the artanh argument is imaginary (`s < 0`, `artanh → arctan`),
 //! and at `λ = 1` both are `0/0`. Written as functions of `s` both are real-analytic on
@@ -25,7 +25,7 @@ const SERIES_RADIUS: f64 = 0.1;
 /// `arcsin(√s)/√s` continued analytically to `s ≤ 1`.
 ///
 /// `= arcsin(√s)/√s` for `0 < s ≤ 1`, `arsinh(√−s)/√−s` for `s < 0`, `1` at `s = 0`:
-/// the ratio `arcsin(e)/e` of Eq. (AEllipsoid) of the paper with `s = e² = 1 − λ^{−3}`
+/// the ratio `arcsin(e)/e` of Eq. AEllipsoid of the paper with `s = e² = 1 − λ^{−3}`
 /// (`s < 0` for `λ < 1`). Accurate to a few ulp for all `s ≤ 1`; tends to `0` as `s → −∞`
 /// (`ln(2√−s)/√−s`), equals `π/2` at `s = 1`. Returns NaN for `s > 1` (complex there) and NaN in.
 ///
@@ -71,7 +71,7 @@ pub fn asin_sqrt_ratio(s: f64) -> f64 {
 /// `artanh(√s)/√s` continued analytically to `s < 1`.
 ///
 /// `= artanh(√s)/√s` for `0 < s < 1`, `arctan(√−s)/√−s` for `s < 0`, `1` at `s = 0`:
-/// the ratio in Eq. (Fbend) of the paper with `s = 1 − λ³` (`s < 0` for `λ > 1`).
+/// the ratio in Eq. Fbend of the paper with `s = 1 − λ³` (`s < 0` for `λ > 1`).
 /// Accurate to a few ulp; diverges like `−½ ln(1−s)` as `s → 1⁻` (returns `+inf` at
 /// `s = 1`, i.e. λ = 0); tends to `0` like `π/(2√−s)` as `s → −∞`. NaN for `s > 1` and NaN in.
 ///
@@ -131,7 +131,7 @@ fn asinh_accurate(u: f64) -> f64 {
 
 /// Taylor coefficients of [`asin_sqrt_ratio`] at `s0`: `f(s0 + t) = Σ_{k=0}^{order} c_k t^k`.
 ///
-/// For the expansions of Eq. (AEllipsoid) around λ = 1 (Eq. EllipsoidTaylor). Valid for
+/// For the expansions of Eq. AEllipsoid around λ = 1 (Eq. EllipsoidTaylor). Valid for
 /// `s0 < 1` (radius of convergence `1 − s0`); relative accuracy ~1e-14 per coefficient.
 /// Returns a vector of NaN for `s0 ≥ 1` or NaN (see [`try_asin_sqrt_ratio_taylor`]); `order`
 /// is capped at [`MAX_TAYLOR_ORDER`].

@@ -4,7 +4,7 @@
 //!
 //! `j_l(ω) = ω^l/(2l+1)!! · ₀F₁(; l+3/2; −ω²/4)` and
 //! `i_l(σ) = σ^l/(2l+1)!! · ₀F₁(; l+3/2; σ²/4)`.
-//! Dividing Eq. (DispersionSphere) by the trivial factor `ω^l/(2l+1)!!` leaves an entire
+//! Dividing Eq. DispersionSphere by the trivial factor `ω^l/(2l+1)!!` leaves an entire
 //! function of `ω²` that is real for real `ω²`: for stable modes `x = −ω²/4 < 0`, for unstable
 //! modes `ω = iσ`, `x = σ²/4 > 0`, so both cases stay in real arithmetic. Also
 //! `j_{l+1}(ω)/j_l(ω) = ω/(2l+3) · ₀F₁(; l+5/2; x)/₀F₁(; l+3/2; x)`.
@@ -26,7 +26,7 @@ const EPS: f64 = f64::EPSILON;
 
 /// `₀F₁(; b; x) = Σ_k x^k / ((b)_k k!)` for real `b > 0` and real `x` of either sign.
 ///
-/// Used for Eq. (DispersionSphere) of the paper with the trivial factor removed:
+/// Used for Eq. DispersionSphere of the paper with the trivial factor removed:
 /// `j_l(ω) = ω^l/(2l+1)!! · ₀F₁(; l+3/2; −ω²/4)` (see the module docs). Relative error of
 /// order 1e-15 for `x > 0` and for `x < 0` away from the zeros of `J_{b−1}(2√−x)`;
 /// overflows to `inf` only where the true value does (`x ≳ 1.2e5` for `b ~ 1`).

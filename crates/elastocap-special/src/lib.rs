@@ -7,19 +7,21 @@
 //!   [`spherical_jn_real_orders`]) and one order over a slice ([`spherical_jn_slice`],
 //!   [`spherical_jn_real_slice`]).
 //! * [`hyp0f1`]: `₀F₁(; b; x)`, the entire form `j_l(ω) = ω^l/(2l+1)!! ₀F₁(; l+3/2; −ω²/4)`
-//!   used with the trivial `ω → 0` factor of Eq. (DispersionSphere) removed.
+//!   used with the trivial `ω → 0` factor of Eq. DispersionSphere removed.
 //! * [`asin_sqrt_ratio`], [`atanh_sqrt_ratio`] and their Taylor coefficients: the
-//!   removable-singularity-safe pieces of Eq. (AEllipsoid) and Eq. (Fbend).
+//!   removable-singularity-safe pieces of Eq. AEllipsoid and Eq. Fbend.
 //! * [`GaussLegendre`] quadrature and [`real_spherical_harmonic`].
 //! * [`roots::brent`]: Brent's bracketing root finder with typed errors, used by the dispersion
 //!   solvers.
 //!
-//! Everything is re-exported at the crate root; the modules document the numerical regimes
+//! Re-exports: every function and type is at the crate root except the root finder, which is
+//! its own namespace ([`roots`]); the modules stay public for their docs, which give the numerical regimes
 //! ([`bessel`]: which method serves which `(l, z)`; [`hyp`]: `₀F₁` and its relation to `j_l`;
 //! [`ellipsoid`]: the analytic continuation to `s < 0` and the Taylor recurrences).
 //!
-//! NaN in gives NaN out; no function panics on any argument. Cost is `O(l + |z|)` for the
-//! Bessel functions, `O(n²)` for building a Gauss–Legendre rule.
+//! NaN in gives NaN out; no function panics on any argument. Cost: `O(1)` for `j_l` wherever
+//! Debye's expansion holds, `O(l)` with `l ≤ 64` on the forward recurrences, `O(l + |z|)` only
+//! for `|z| < 20` (the table in [`bessel`]); `O(n²)` for building a Gauss–Legendre rule.
 #![warn(missing_docs)]
 
 pub mod batch;

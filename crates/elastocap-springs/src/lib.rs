@@ -7,6 +7,11 @@
 //! to extension λ_m < 1 (the active, dilational surface), the discrete bending energy of
 //! Eq. DiscreteBending over neighbouring surface triangles, and the volume penalty of
 //! Eq. VolumeConstraint.
+//!
+//! Re-exports: the model, its materials and conventions, the [`Objective`] trait and [`Error`]
+//! are at the crate root; each job built on the model is a public namespace of its own
+//! ([`solve`], [`sweep`], [`fit`], [`continuum`], [`kappa_fit`], [`measure`], [`spectrum`],
+//! [`transition`]).
 #![warn(missing_docs)]
 #![allow(clippy::needless_range_loop)]
 

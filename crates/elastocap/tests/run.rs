@@ -9,7 +9,7 @@ use elastocap_mesh::TetMesh;
 use elastocap_springs::continuum::paper_gamma;
 use serde_json::Value;
 
-/// The columns every `series.csv` starts with, in this order: the contract downstream scripts
+/// The columns every `series.csv` starts with, in this order: the fixed columns downstream scripts
 /// read (typed out here, not taken from the crate, so that changing it fails this test).
 const CONTRACT: [&str; 26] = [
     "lambda_m",

@@ -1,4 +1,4 @@
-//! Peak resident memory of the mesher and the simulator (issue 12, "Resources"): the ball
+//! Peak resident memory of the mesher and the simulator (the resource limits of docs/robustness.md): the ball
 //! mesher at edge a = 0.1 and 0.05, and the simulator on those meshes — at a = 0.1 its setup
 //! (model, symbolic Cholesky factorisation, the factor's storage) and one relaxation (λ_m 1.0 →
 //! 0.95, Newton to ‖g‖∞ ≤ 1e-8); at a = 0.05 its setup only (one relaxation there takes minutes:

@@ -456,7 +456,7 @@ fn jn_rows(opts: &BenchOpts, budget: f64, pts: &[JnPoint]) -> Vec<Row> {
     rows
 }
 
-/// Issue 14's targets, per regime, read off the rows of one run: our time per element against
+/// The speed and accuracy targets, per regime, read off the rows of one run: our time per element against
 /// SciPy's (at least 3× faster) and complex-bessel's (faster), and our worst relative error
 /// (at most 2e-14). A regime whose comparison rows are missing (no `--python`) says so.
 fn target_rows(rows: &[Row]) -> Vec<Row> {

@@ -14,7 +14,7 @@
 //!   quarter of the available memory), then the segment is run in full, cut to two steps, or
 //!   skipped by the time the fit predicts (≤ 120 s); peak resident memory is VmHWM, reset
 //!   before each mesh (`/proc/self/clear_refs`).
-//! * The whole sweep 1.0 → 0.3 in 0.025 steps on the paper's mesh (the issue's target: < 3 s
+//! * The whole sweep 1.0 → 0.3 in 0.025 steps on the paper's mesh (target: < 3 s
 //!   on 2 cores; --quick stops at 0.45, before the snap-through).
 //! * The accuracy knob `gradient_tol` ∈ {1e-2 (the paper's), 1e-4, 1e-6, 1e-8, 1e-10} of the
 //!   continuation to λ_m = 0.5 (before the snap-through) and 0.4 (after it; not with --quick),
@@ -1060,7 +1060,7 @@ fn scipy(rows: &mut Vec<Row>) -> anyhow::Result<()> {
         format!(
             "{common}; {it_ours} Newton iterations, {conv_ours}/{} converged, final energy \
              {e_ours:.12}; lowest-eigenvalue estimate off (SciPy has none; {t_eig:.3} s with it); \
-             median of 3 runs; SciPy/elastocap time ratio {ratio:.1} (the issue's target ≥ 50: \
+             median of 3 runs; SciPy/elastocap time ratio {ratio:.1} (target ≥ 50: \
              {}); load average {}",
             recs.len(),
             if ratio >= 50.0 { "met" } else { "not met" },

@@ -1,4 +1,4 @@
-//! Scenes of the special area: the spherical Bessel functions `j_l` of Eq. (DispersionSphere)
+//! Scenes of the special area: the spherical Bessel functions `j_l` of Eq. DispersionSphere
 //! along the real axis, along complex rays and over the complex plane, and the accuracy map of
 //! `elastocap_special::spherical_jn` against the mpmath references of
 //! `crates/elastocap-special/data/reference.json`.

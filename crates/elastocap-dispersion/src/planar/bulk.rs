@@ -1,4 +1,4 @@
-//! Bulk dispersion $\mu(q) = \mu_0 + \mu_1 q^2$ with κ = 0: Eq. (DispersionBulkDispersion).
+//! Bulk dispersion $\mu(q) = \mu_0 + \mu_1 q^2$ with κ = 0: Eq. DispersionBulkDispersion.
 
 use num_complex::Complex64;
 
@@ -7,14 +7,14 @@ use super::{
 };
 use crate::Error;
 
-/// Half-space with a wavenumber-dependent shear modulus, Eq. (DispersionBulkDispersion), in the units
-/// of Eq. (nondim1) built on $\mu_0$ and $\tilde\mu_\gamma = (l_\mu/l_\gamma)^2 = \mu_1\mu_0/\gamma^2$.
+/// Half-space with a wavenumber-dependent shear modulus, Eq. DispersionBulkDispersion, in the units
+/// of Eq. nondim1 built on $\mu_0$ and $\tilde\mu_\gamma = (l_\mu/l_\gamma)^2 = \mu_1\mu_0/\gamma^2$.
 ///
 /// With $\tilde\mu(\tilde q) = 1 + \tilde\mu_\gamma\tilde q^2$ the relation is the cubic of the module docs with
 /// $p = \operatorname{sgn}\gamma\,\tilde q/\tilde\mu(\tilde q)$ and $\tilde\omega^2 = \tilde\mu\,\tilde q^2 e(2-e)$.
 /// Large $\tilde q$: $\tilde\omega^2 = \xi^2\tilde\mu_\gamma\tilde q^4 + c_1\operatorname{sgn}\gamma\,\tilde q^3 + O(\tilde q^2)$
 /// with $c_1 = 2a_R(1+a_R)/(3a_R^2+2a_R+3) = 0.198777$ ($a_R = \sqrt{1-\xi^2}$), not 1 as printed in
-/// Eq. (DispersionBulkDispersionAsymptotic).
+/// Eq. DispersionBulkDispersionAsymptotic.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BulkDispersion {
     /// Sign of γ.
@@ -145,7 +145,7 @@ impl BulkDispersion {
 
 /// $c_1 = dW/dp|_{p=0} = 2a_R(1+a_R)/(3a_R^2+2a_R+3)$ ($W = \tilde\omega^2/\tilde q^2$, $a_R$ the
 /// Rayleigh root of the cubic): the coefficient of $\gamma q^3$ in the large-q asymptote of
-/// Eq. (DispersionBulkDispersion); the paper's Eq. (DispersionBulkDispersionAsymptotic) has 1.
+/// Eq. DispersionBulkDispersion; the paper's Eq. DispersionBulkDispersionAsymptotic has 1.
 ///
 /// ```
 /// assert!((elastocap_dispersion::planar::bulk_gamma_coefficient() - 0.198_776_544_712_312).abs() < 1e-14);

@@ -1,4 +1,4 @@
-//! The compressible half-space: the determinant of Eq. (Compressible) for finite $M/\mu$.
+//! The compressible half-space: the determinant of Eq. Compressible for finite $M/\mu$.
 
 use num_complex::Complex64;
 
@@ -6,15 +6,15 @@ use super::{Tension, check_nonneg, check_positive, check_tol, critical_point_for
 use crate::Error;
 use elastocap_special::roots::{BrentOptions, try_brent};
 
-/// A compressible half-space of longitudinal-to-shear modulus ratio $m = M/\mu$ (units of Eq. (nondim1)).
+/// A compressible half-space of longitudinal-to-shear modulus ratio $m = M/\mu$ (units of Eq. nondim1).
 ///
-/// The determinant of Eq. (Compressible) (with the boundary conditions $\sigma_{zz} = \gamma h'' -
+/// The determinant of Eq. Compressible (with the boundary conditions $\sigma_{zz} = \gamma h'' -
 /// \kappa h''''$, $\sigma_{xz} = 0$) is, with $W = \tilde\omega^2/\tilde q^2$, $a = \sqrt{1-W}$,
 /// $s_L = \alpha_L/q = \sqrt{1 - W/m}$,
 /// $$\frac{D}{\mu q^4} = (2-W)^2 - 4 a s_L - p\,W s_L,$$
 /// which vanishes trivially at $W = 0$. Divided by $W$ it is the reduced relation solved here,
 /// $$R(W) = W - 4 + \frac{4\,(1 + (1-W)/m)}{1 + a s_L} - p\,s_L = 0,$$
-/// reducing to Eq. (DispersionDimensionless) as $m \to \infty$ (derivation: `data/derive-planar.py`).
+/// reducing to Eq. DispersionDimensionless as $m \to \infty$ (derivation: `data/derive-planar.py`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Compressible {
     /// Sign of γ.

@@ -23,7 +23,7 @@ fn region_tol() -> BrentOptions {
 }
 
 /// $\tilde\kappa_u(\tilde q) = (\tilde q + p_0)/\tilde q^3 = (\tilde q - 2)/\tilde q^3$: the active half-space is
-/// unstable at $\tilde q$ iff $\tilde\kappa < \tilde\kappa_u$ (Eq. (zeros) solved for κ̃). Its maximum over
+/// unstable at $\tilde q$ iff $\tilde\kappa < \tilde\kappa_u$ (Eq. zeros solved for κ̃). Its maximum over
 /// q̃ is the critical point (3, 1/27).
 ///
 /// ```

@@ -9,8 +9,8 @@ use crate::Error;
 /// Newton iterations allowed per continuation step.
 const MAX_NEWTON: usize = 60;
 
-/// A Kelvin–Voigt half-space: Eq. (Dispersion) with $\mu \to \mu - i\nu\omega$, in the units of
-/// Eq. (nondim1) and $\tilde\nu = \nu/(\mu\tau_\gamma)$, so $\tilde\mu(\tilde\omega) = 1 - i\tilde\nu\tilde\omega$.
+/// A Kelvin–Voigt half-space: Eq. Dispersion with $\mu \to \mu - i\nu\omega$, in the units of
+/// Eq. nondim1 and $\tilde\nu = \nu/(\mu\tau_\gamma)$, so $\tilde\mu(\tilde\omega) = 1 - i\tilde\nu\tilde\omega$.
 ///
 /// With $\tilde\alpha = \tilde q a$ and $\tilde\omega^2 = \tilde\mu\tilde q^2(1-a^2)$ the relation is the pair of
 /// polynomial equations (no square root, no branch cut)
@@ -46,7 +46,7 @@ pub struct ComplexRoot {
 /// $\tilde\omega_\nu = \nu\omega/\mu$ and $p = \operatorname{sgn}\gamma\,\tilde q + \tilde\kappa\tilde q^3$; for
 /// sgn γ = −1 this is the paper's $i\tilde\omega_\nu - 1 + \tilde q/2 - \tilde\kappa\tilde q^3/2 = 0$
 /// (Methods, "The effect of viscosity"). Purely imaginary: unstable iff $p < -2$, the same threshold as
-/// Eq. (qkcrit).
+/// Eq. qkcrit.
 ///
 /// ```
 /// use elastocap_dispersion::planar::{overdamped_omega, Tension};
@@ -205,7 +205,7 @@ impl Viscous {
     /// Complex group velocity $d\tilde\omega/d\tilde q$ of the damped surface wave of [`Viscous::solve`],
     /// by implicit differentiation of the polynomial pair the solver uses,
     /// $F_1 = \tilde\mu(\tilde\omega)\,c(a) + p(\tilde q)(a+1)$, $F_2 = \tilde\omega^2 - \tilde\mu\tilde q^2(1-a^2)$
-    /// with $c(a) = a^3 + a^2 + 3a - 1$ (Eq. (Dispersion) with $\mu \to \mu - i\nu\omega$):
+    /// with $c(a) = a^3 + a^2 + 3a - 1$ (Eq. Dispersion with $\mu \to \mu - i\nu\omega$):
     /// $$J\begin{pmatrix} d\tilde\omega/d\tilde q \\ da/d\tilde q\end{pmatrix}
     ///   = -\begin{pmatrix} p'(\tilde q)\,(a+1) \\ -2\tilde\mu\tilde q(1-a^2)\end{pmatrix},\qquad
     ///   J = \frac{\partial(F_1, F_2)}{\partial(\tilde\omega, a)},$$

@@ -1,5 +1,5 @@
 //! Beyond the paper: the compressible droplet (finite bulk modulus $B$), with longitudinal and
-//! transverse potentials, reducing to Eq. (DispersionSphere) as $B \to \infty$.
+//! transverse potentials, reducing to Eq. DispersionSphere as $B \to \infty$.
 //!
 //! # Derivation
 //! $\mathbf u = \nabla\phi + \nabla\times\nabla\times(\mathbf r\chi)$ with

@@ -1,9 +1,9 @@
-//! The extreme-case walk of issue 12 for elastocap-dispersion: every public entry point on
+//! The extreme-case walk for elastocap-dispersion: every public entry point on
 //! hostile arguments (NaN, ±∞, −1, ±0, the smallest subnormal, 1e-300, 1e300, `f64::MAX`;
 //! orders 0 to `u32::MAX`) answers at once with a value that passes an independent check, or
 //! with a typed error naming one of its own arguments (or the documented leaky cutoff).
 //!
-//! The physics extremes of the issue's list are tested beside their functions:
+//! The physics extremes of docs/robustness.md are tested beside their functions:
 //! κ̃ from 1e-8 to 1e4 — `planar::residual_small_over_the_whole_range` (the residual of
 //! Eq. DispersionDimensionless < 1e-13 at 9 values of κ̃ × 40 wavenumbers, both signs of γ)
 //! and `sphere::first_unstable_mode_is_the_brute_force_maximum_over_kappa_1e_8_to_1e4`;

@@ -1,4 +1,4 @@
-//! Planar half-space beyond Eq. (DispersionDimensionless): compressible, Kelvin–Voigt, bulk dispersion.
+//! Planar half-space beyond Eq. DispersionDimensionless: compressible, Kelvin–Voigt, bulk dispersion.
 
 use elastocap_dispersion::Error;
 use elastocap_dispersion::planar::*;
@@ -323,7 +323,7 @@ fn viscous_group_velocity_inviscid_limit() {
     }
 }
 
-/// The compressible determinant of Eq. (Compressible) divided by its trivial factor W, evaluated from
+/// The compressible determinant of Eq. Compressible divided by its trivial factor W, evaluated from
 /// the printed form D/(μq⁴) = (2−W)² − 4 a s_L − p W s_L (not from the library's reduced form).
 fn compressible_d_over_w(w: f64, p: f64, m: f64) -> f64 {
     let a = (1.0 - w).sqrt();

@@ -188,7 +188,7 @@ pub fn estimate_vertices(solid: &Solid, edge: f64) -> f64 {
 /// The edge a at which a mesh of `solid` has about `vertices` vertices: the inverse of
 /// [`estimate_vertices`] (so within −4 % … +7 %), for asking for a vertex count instead of an
 /// edge, e.g. `mesh_solid(&s, edge_for_vertices(&s, 650)?, seed)`. The unit ball with about
-/// 650 vertices (the count the brief quoted for a = 0.2) needs a ≈ 0.234, since our mean edge
+/// 650 vertices (about the paper's mesh: gmsh at size 0.2) needs a ≈ 0.234, since our mean edge
 /// is a (gmsh's mean edge is 1.24 × its size, hence its 661 vertices at size 0.2).
 ///
 /// Errors: an invalid solid; `vertices` fewer than the count at the largest edge allowed (half

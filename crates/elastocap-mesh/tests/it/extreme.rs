@@ -1,4 +1,4 @@
-//! The extreme-case walk of issue 12 for elastocap-mesh: a mesh with a sliver (a tetrahedron
+//! The extreme-case walk for elastocap-mesh: a mesh with a sliver (a tetrahedron
 //! flattened towards a square, heights 0.5 down to 1e-12) measured against closed forms, and
 //! meshes with an inverted or a flat tetrahedron refused naming the cell, also when written to
 //! a file (`write_vtu` refuses to write one). Tested elsewhere: bad and absurd mesher arguments, 10⁹-vertex requests included

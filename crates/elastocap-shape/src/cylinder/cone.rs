@@ -42,7 +42,7 @@ const PANEL_RATIO: f64 = 4.0;
 ///   R \simeq (2c)^{-1/3}\, l_\gamma \Big(\frac{\theta z}{l_\gamma}\Big)^{4/3},\quad
 ///   Z \simeq 3(2c)^{3/4}\,\theta^{-1} l_\gamma^{3/4} R^{1/4},$$
 ///
-/// the last being Eq. (cusp) with its prefactor: 3·2^{−3/4} ≈ 1.784 (paper's energy) or 3
+/// the last being Eq. cusp with its prefactor: 3·2^{−3/4} ≈ 1.784 (paper's energy) or 3
 /// (standard). The local exponent is d ln Z/d ln R = 1/4 + (15/224)(z/a)² + …, i.e.
 /// ≈ 1/4 + (15√2/224)(R/(c l_γ))^{3/2}: the cusp law holds for R ≪ c·l_γ, far from the tip the
 /// cone is undeformed (exponent 1).
@@ -163,7 +163,7 @@ impl Cone {
         if a == 0.0 { 1.0 } else { lam_q(z / a) }
     }
 
-    /// R(z) = θz/√λ(z), Eq. (rhointermsofz) of the paper (exact, not only its scaling); R(0) = 0.
+    /// R(z) = θz/√λ(z), Eq. rhointermsofz of the paper (exact, not only its scaling); R(0) = 0.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for bad cone parameters or z not finite and ≥ 0.
@@ -187,7 +187,7 @@ impl Cone {
         self.theta * z / self.lambda(z).sqrt()
     }
 
-    /// Z(z) = ∫₀^z λ(z') dz', Eq. (Zintermsofz) of the paper, by Gauss–Legendre quadrature.
+    /// Z(z) = ∫₀^z λ(z') dz', Eq. Zintermsofz of the paper, by Gauss–Legendre quadrature.
     ///
     /// The tip singularity λ ∝ z^{−2/3} is removed by z' = z₁t³ on [0, z₁], z₁ = min(z, a) (the
     /// integrand becomes analytic in t); [a, min(z, 10⁸a)] is cut into geometric panels of ratio 4;

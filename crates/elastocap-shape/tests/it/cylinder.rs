@@ -59,7 +59,7 @@ fn stretch_matches_mpmath_for_both_conventions_and_extreme_arguments() {
                 "{key} g = {g}: {got} vs {want}"
             );
         }
-        // The contract function is Eq. CylinderStretch as printed: the paper's convention.
+        // The public function is Eq. CylinderStretch as printed: the paper's convention.
         assert_eq!(
             cylinder_stretch(g).unwrap(),
             stretch(CylinderConvention::Paper, g).unwrap()

@@ -1,4 +1,4 @@
-//! The extreme-case walk of issue 12 for elastocap-shape: the Gent domain edge, λ exactly 1,
+//! The extreme-case walk for elastocap-shape: the Gent domain edge, λ exactly 1,
 //! λ from 1e-3 to 1e3, and hostile arguments. Tested beside their functions: the geometry
 //! against mpmath from λ = 1e-3 to 1e3 (`energy::geometry_matches_mpmath_from_1e_minus_3_to_1e3`),
 //! continuity through the sphere (`energy::continuous_through_the_sphere`), `λ ≤ 0` and NaN

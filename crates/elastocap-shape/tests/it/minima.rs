@@ -2,7 +2,7 @@
 
 use elastocap_shape::{GentEllipsoid, MinimaOptions, MooneyRivlinEllipsoid, Shape, critical_point};
 
-/// Newton's last step bounds the distance to the true root; the contract asks for 1e-10 in λ.
+/// Newton's last step bounds the distance to the true root; the target is 1e-10 in λ.
 const LAMBDA_TOL: f64 = 1e-10;
 
 fn dense_scan_minima(f: impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> Vec<f64> {

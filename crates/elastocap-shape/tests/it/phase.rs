@@ -34,7 +34,7 @@ fn global_shape(e: &Ellipsoid<MooneyRivlin>, g: f64) -> Shape {
         .shape
 }
 
-/// The contract asks for lines to 1e-8 in |γ̃_R|.
+/// Lines are traced to 1e-8 in |γ̃_R|.
 const LINE_TOL: f64 = 1e-8;
 
 #[test]

@@ -9,7 +9,7 @@ use elastocap_special::{
 };
 
 /// Worst relative error allowed for an order reached by the backward recurrence from a top
-/// pair 40 orders higher, at reference points away from zeros (the 2e-14 target).
+/// pair 40 orders higher, at reference points away from zeros (the 2e-14 target of `spherical_jn`).
 const TOL_BATCH: f64 = 2e-14;
 /// Same "away from zeros" filter as the scalar tests.
 const COND_AWAY_FROM_ZERO: f64 = 2e3;

@@ -6,7 +6,7 @@ use elastocap_special::{
     spherical_jn_real,
 };
 
-/// The accuracy target for `spherical_jn` over `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`,
+/// The accuracy target for `spherical_jn` over `l ≤ 1000`, `1e-8 ≤ |z| ≤ 1e3`,
 /// `|Im z| ≤ 700`, away from zeros.
 const TOL_JN: f64 = 1e-13;
 /// "Away from zeros": the relative condition number `|z j_l'/j_l|` of the reference point.
@@ -74,7 +74,7 @@ fn spherical_jn_matches_mpmath() {
     assert!(worst <= WORST_AWAY, "worst {worst:e} > {WORST_AWAY:e}");
 }
 
-/// The accuracy target: worst relative error over the reference points away from
+/// The accuracy target: worst relative error over the reference points away from
 /// zeros (the bench's error column), in every regime of the bench.
 const WORST_AWAY: f64 = 2e-14;
 

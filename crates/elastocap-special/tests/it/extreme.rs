@@ -1,4 +1,4 @@
-//! The extreme-case walk of issue 12 for elastocap-special: order 1000 at arguments from 1e-8
+//! The extreme-case walk for elastocap-special: order 1000 at arguments from 1e-8
 //! to 1e3 with imaginary parts up to 700 (where `|j_l|` reaches 1e300), each value checked by
 //! an identity with another code path. Further extremes live beside their functions:
 //! orders up to `u32::MAX` and `|z|` up to 1e200 in

@@ -36,7 +36,7 @@ fn hyp0f1_matches_mpmath() {
     eprintln!("hyp0f1: worst rel err {worst:e}");
 }
 
-/// `j_l(ω) = ω^l/(2l+1)!! · ₀F₁(; l+3/2; −ω²/4)`: the relation used for Eq. (DispersionSphere).
+/// `j_l(ω) = ω^l/(2l+1)!! · ₀F₁(; l+3/2; −ω²/4)`: the relation used for Eq. DispersionSphere.
 #[test]
 fn hyp0f1_reproduces_spherical_bessel() {
     for l in [0u32, 1, 2, 5, 12] {

@@ -1,7 +1,7 @@
 //! `elastocap planar`: surface waves of the planar half-space (Methods, "Waves and instabilities
 //! in an active elastocapillary half space"), through [`elastocap_dispersion::planar`].
 //!
-//! Units of Eq. (nondim1): lengths in $l_\gamma = |\gamma|/\mu$, times in
+//! Units of Eq. nondim1: lengths in $l_\gamma = |\gamma|/\mu$, times in
 //! $\tau_\gamma = l_\gamma\sqrt{\rho/\mu}$, so $\tilde q_\gamma = q\,l_\gamma$,
 //! $\tilde\omega_\gamma = \omega\tau_\gamma$, $\tilde\kappa_\gamma = \kappa\mu^2/|\gamma|^3$.
 

@@ -65,7 +65,7 @@ fn measure(set: &[(u32, u32, f64, f64, f64)], opts: &SolveOptions, budget: f64) 
     (err, t)
 }
 
-/// Brute force over l ≤ 200 at 400 κ̃_R: the Fig. 2b job as the brief states it.
+/// Brute force over l ≤ 200 at 400 κ̃_R: the Fig. 2b job done the direct way.
 fn fig2b_brute() -> Vec<(u32, f64)> {
     (0..FIG2B_N)
         .map(|i| {
