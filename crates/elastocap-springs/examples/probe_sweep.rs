@@ -42,10 +42,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     sweep(&mut model, &mut x, &opts, |r, _| {
         let f = r.fit.as_ref().ok();
         println!(
-            "λm {:.3} conv {} it {:3} sub {} |g| {:.1e} eig {:?} axes {:?} {} λ {:?} dV {:.2e} inv {} snap {} {:.3}s",
+            "λm {:.3} conv {} it {:3} reuse {} fact {} sub {} |g| {:.1e} eig {:?} axes {:?} {} λ {:?} dV {:.2e} inv {} snap {} {:.3}s",
             r.lambda_m,
             r.report.converged,
             r.iterations,
+            r.report.reused_factor_steps,
+            r.report.factorizations,
             r.substeps,
             r.report.gradient_inf,
             r.report.lowest_eigenvalue.map(|v| format!("{v:.2e}")),

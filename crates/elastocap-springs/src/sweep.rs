@@ -229,6 +229,10 @@ fn shape_change(a: &[f64; 3], b: &[f64; 3]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Most chord steps per relaxation with the factorisation of the last accepted state
+/// ([`Newton::set_reuse_factor`]).
+const REUSE_STEPS: usize = 8;
+
 /// Largest predicted vertex move, in mean edge lengths, that the tangent predictor may make.
 const PREDICTOR_CAP: f64 = 0.1;
 
@@ -384,6 +388,9 @@ pub fn sweep_with<E: From<Error>>(
     nopts.lowest_eigenvalue = false;
     model.set_lambda_m(grid[0].0)?;
     let mut newton = Newton::new(model, nopts)?;
+    // Each relaxation starts with the factorisation made at the last accepted state (for its
+    // eigenvalue estimate and branch tangent) while it contracts the gradient fast.
+    newton.set_reuse_factor(REUSE_STEPS);
     // dx/dλ_m at the last accepted state, when the Hessian there is positive definite.
     let mut tangent: Option<Vec<f64>> = None;
     let cap = PREDICTOR_CAP * model.edge_mean();

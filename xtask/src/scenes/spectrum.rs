@@ -94,6 +94,29 @@ fn clusters(s: &StateSpectrum) -> (Option<f64>, Option<f64>) {
     (s.mean_of_l(2, 5), s.mean_of_l(3, 7))
 }
 
+/// κ_eff from the l = 2 shape quintet at each bending constant of `kappa_ms`, against the
+/// quintet without bending (`l2_kappa0`, at λ_m = 1): κ_eff = Δλ₂ R²/(6 s) with the slope s =
+/// dλ₂/dγ measured at that κ_m ([`effective_kappa`]). Rows (κ_m, κ_eff, κ_eff/κ_m, s).
+fn kappa_eff_curve(
+    mesh: &TetMesh,
+    kappa_ms: &[f64],
+    l2_kappa0: f64,
+) -> anyhow::Result<Vec<(f64, f64, f64, f64)>> {
+    let mut rows = Vec::new();
+    for &km in kappa_ms {
+        let (g1, s1) = passive(mesh, km, 1.0)?;
+        let (g2, s2) = passive(mesh, km, 1.0 - SLOPE_STEP)?;
+        let (m1, m2) = (clusters(&s1).0, clusters(&s2).0);
+        let (Some(m1), Some(m2)) = (m1, m2) else {
+            return Err(anyhow!("no l = 2 quintet at κ_m = {km}"));
+        };
+        let slope = (m1 - m2) / (g1 - g2);
+        let k = effective_kappa(2, m1 - l2_kappa0, slope, RADIUS)?;
+        rows.push((km, k, k / km, slope));
+    }
+    Ok(rows)
+}
+
 fn modes_json(s: &StateSpectrum) -> serde_json::Value {
     json!(
         s.modes
@@ -468,6 +491,44 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     let csv_path = ctx.path("", "csv");
     std::fs::write(&csv_path, csv)?;
     ctx.wrote(csv_path);
+
+    // κ_eff against κ_m (seed 1): is the faceted ball's bending rigidity linear in κ_m?
+    let l2_kappa0 = passive_json
+        .iter()
+        .find(|p| p["kappa_m"] == 0.0 && p["lambda_m"] == 1.0)
+        .and_then(|p| p["l2_mean"].as_f64())
+        .ok_or_else(|| anyhow!("no passive l = 2 quintet at κ_m = 0"))?;
+    let kms: &[f64] = if ctx.quick {
+        &[1.25]
+    } else {
+        &[0.625, 1.25, 5.0, 10.0]
+    };
+    let mut curve = kappa_eff_curve(&mesh, kms, l2_kappa0)?;
+    curve.push((
+        material.kappa_m,
+        kappa_eff2,
+        kappa_eff2 / material.kappa_m,
+        s2_k,
+    ));
+    curve.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // Least squares through the origin, κ_eff = c κ_m, and the largest relative departure.
+    let c =
+        curve.iter().map(|r| r.0 * r.1).sum::<f64>() / curve.iter().map(|r| r.0 * r.0).sum::<f64>();
+    let worst = curve
+        .iter()
+        .map(|r| (r.1 - c * r.0).abs() / (c * r.0))
+        .fold(0.0, f64::max);
+    ctx.data(
+        "kappa_eff_vs_kappa_m",
+        json!({
+            "rows": curve.iter().map(|r| json!({"kappa_m": r.0, "kappa_eff_l2": r.1, "ratio": r.2, "slope_l2": r.3})).collect::<Vec<_>>(),
+            "proportional_fit": c,
+            "worst_relative_departure": worst,
+            "lattice_ratio": lattice_kappa(1.0),
+            "paper_ratio": paper_kappa(1.0),
+            "method": "the l = 2 quintet at each κ_m against κ_m = 0 (λ_m = 1), slope dλ₂/dγ at that κ_m between λ_m = 1 and 1 − δ; seed 1",
+        }),
+    );
 
     ctx.data(
         "moduli",

@@ -70,6 +70,10 @@ pub struct SolveReport {
     /// minimum of the reduced problem. See
     /// [`NewtonOptions::lowest_eigenvalue`](crate::solve::NewtonOptions::lowest_eigenvalue).
     pub lowest_eigenvalue: Option<f64>,
+    /// Steps (counted in `iterations` too) taken with a factorisation held from an earlier
+    /// point, without a new Hessian or factorisation
+    /// ([`Newton::set_reuse_factor`](crate::solve::Newton::set_reuse_factor)); 0 for L-BFGS.
+    pub reused_factor_steps: usize,
     /// Wall-clock time of the call, in seconds.
     pub seconds: f64,
 }

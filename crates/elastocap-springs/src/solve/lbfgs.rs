@@ -261,6 +261,7 @@ pub(super) fn lbfgs_impl(
         max_shift: 0.0,
         final_shift: 0.0,
         lowest_eigenvalue: None,
+        reused_factor_steps: 0,
         seconds: 0.0,
     };
     let mut s_hist: Vec<Vec<f64>> = Vec::with_capacity(m);

@@ -83,4 +83,4 @@ mod test_objectives;
 
 pub use common::{SolveReport, StopReason};
 pub use lbfgs::{LbfgsOptions, lbfgs};
-pub use newton::{Newton, NewtonOptions};
+pub use newton::{Newton, NewtonOptions, REUSE_CONTRACTION};

@@ -39,6 +39,10 @@ const MAX_BACKTRACK: usize = 40;
 const LINE_SEARCH_RETRIES: usize = 3;
 /// Lanczos steps of the lowest-eigenvalue estimate.
 const LANCZOS_STEPS: usize = 30;
+/// A step with a reused factorisation must bring ‖g‖∞ down to this fraction of its value
+/// before the step, else the solver returns to full Newton steps ([`Newton::set_reuse_factor`]):
+/// a slower contraction costs more gradient evaluations and solves than a fresh factorisation.
+pub const REUSE_CONTRACTION: f64 = 0.25;
 
 /// Options of [`Newton`].
 #[derive(Debug, Clone, PartialEq)]
@@ -314,6 +318,9 @@ pub struct Newton {
     /// Accept steps by the gradient-norm test when energy differences are round-off. Off only
     /// in tests that show pure Armijo fails.
     roundoff_acceptance: bool,
+    /// Most steps per [`Newton::minimize`] taken with the factorisation already held (see
+    /// [`Newton::set_reuse_factor`]); 0: every step factorises a fresh Hessian.
+    reuse_steps: usize,
 }
 
 impl fmt::Debug for Newton {
@@ -388,7 +395,24 @@ impl Newton {
             g_trial: vec![0.0; n],
             d: vec![0.0; n],
             roundoff_acceptance: true,
+            reuse_steps: 0,
         })
+    }
+
+    /// Lets [`Newton::minimize`] begin with up to `steps` steps that reuse the factorisation
+    /// already held (from the last Newton step, [`Newton::factorize_at`] or
+    /// [`Newton::lowest_eigenvalue_at`] at a nearby point) instead of a fresh Hessian and
+    /// factorisation: the chord method, `d = −(H₀ + τ₀I)⁻¹g` with the held matrix, each step
+    /// accepted by the same line search. A held factor is positive definite, so `d` is a
+    /// descent direction; near the point it was made at, the steps contract the gradient
+    /// linearly at the rate `‖I − (H₀ + τ₀I)⁻¹H‖`. As soon as a step does not reduce ‖g‖∞ by
+    /// at least [`REUSE_CONTRACTION`], or its line search fails, the solver goes on with full
+    /// Newton steps from there, so the result meets the same tolerance as without reuse (not
+    /// bit for bit the same point). Continuation ([`crate::sweep`]) uses this: the factor made
+    /// at the last accepted state for its branch tangent then also serves the next step's
+    /// first iterations. Default 0 (off).
+    pub fn set_reuse_factor(&mut self, steps: usize) {
+        self.reuse_steps = steps;
     }
 
     /// The options this solver was built with.
@@ -453,6 +477,7 @@ impl Newton {
             max_shift: 0.0,
             final_shift: 0.0,
             lowest_eigenvalue: None,
+            reused_factor_steps: 0,
             seconds: 0.0,
         };
         let mut f = obj.gradient(x, &mut self.g_full);
@@ -460,6 +485,9 @@ impl Newton {
         let mut ginf = norm_inf(&self.g);
         let mut tau_prev = 0.0f64;
         let mut hold = 0u32;
+        if f.is_finite() && ginf.is_finite() {
+            (f, ginf) = self.reuse_factor_steps(obj, x, f, ginf, &mut rep);
+        }
         let stop = if !f.is_finite() || !ginf.is_finite() {
             StopReason::NonFinite
         } else {
@@ -534,6 +562,53 @@ impl Newton {
         }
         rep.seconds = t0.elapsed().as_secs_f64();
         Ok(rep)
+    }
+
+    /// The chord steps of [`Newton::set_reuse_factor`]: from `x` (energy `f`, ‖g‖∞ `ginf`,
+    /// `self.g` current), steps with the factorisation held, while they contract ‖g‖∞ by
+    /// [`REUSE_CONTRACTION`]; returns the new energy and ‖g‖∞ (`x`, `self.g` updated).
+    fn reuse_factor_steps(
+        &mut self,
+        obj: &impl Objective,
+        x: &mut [f64],
+        mut f: f64,
+        mut ginf: f64,
+        rep: &mut SolveReport,
+    ) -> (f64, f64) {
+        let Some(tau) = self.factor_shift else {
+            return (f, ginf);
+        };
+        for _ in 0..self.reuse_steps {
+            if ginf <= self.opts.gradient_tol || rep.iterations >= self.opts.max_iterations {
+                break;
+            }
+            let Some(factor) = self.factor.as_mut() else {
+                break;
+            };
+            for (d, g) in self.d.iter_mut().zip(&self.g) {
+                *d = -g;
+            }
+            factor.solve(&mut self.d);
+            let gd = dot(&self.g, &self.d);
+            if !all_finite(&self.d) || gd.is_nan() || gd >= 0.0 {
+                break;
+            }
+            // The held matrix's curvature along d, the line search's model.
+            let dhd = -gd - tau * dot(&self.d, &self.d);
+            let Step::Accepted(f_new) = self.line_search(obj, x, f, gd, dhd) else {
+                break;
+            };
+            f = f_new;
+            let g_new = norm_inf(&self.g);
+            rep.iterations += 1;
+            rep.reused_factor_steps += 1;
+            let contracted = g_new <= REUSE_CONTRACTION * ginf;
+            ginf = g_new;
+            if !contracted {
+                break;
+            }
+        }
+        (f, ginf)
     }
 
     /// Fills `h_red` with the reduced Hessian at `x`; `false` if it is not finite.
@@ -979,6 +1054,55 @@ mod tests {
         assert!(rep.energy <= 1e-20);
         let lam = rep.lowest_eigenvalue.unwrap();
         assert!(lam > 0.0, "minimum must be stable: {lam}");
+    }
+
+    /// Reusing the factor held at the minimum: from a nearby start the chord steps alone reach
+    /// the tolerance (no new factorisation) and land on the same minimum as full Newton; from a
+    /// far start with a factor made far away, the solver falls back to Newton steps and still
+    /// converges to the same point.
+    #[test]
+    fn reused_factor_steps_converge_to_the_newton_minimum() {
+        let n = 30;
+        let obj = rosenbrock(n);
+        let o = NewtonOptions {
+            lowest_eigenvalue: false,
+            ..opts(1e-10)
+        };
+        let ones = vec![1.0; n];
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let near: Vec<f64> = ones
+            .iter()
+            .map(|v| v + 1e-3 * rng.random_range(-1.0..1.0))
+            .collect();
+
+        // Near: the factor of H(x*) serves every step.
+        let mut newton = Newton::new(&obj, o.clone()).unwrap();
+        newton.set_reuse_factor(8);
+        assert_eq!(newton.factorize_at(&obj, &ones).unwrap(), 0.0);
+        let mut x = near.clone();
+        let rep = newton.minimize(&obj, &mut x).unwrap();
+        assert!(rep.converged, "{rep:?}");
+        assert_eq!(rep.factorizations, 0, "{rep:?}");
+        assert!(rep.reused_factor_steps >= 1 && rep.reused_factor_steps == rep.iterations);
+        assert!(max_diff(&x, &ones) <= 1e-8, "{x:?}");
+        // Without reuse: the same minimum, with factorisations.
+        let mut plain = Newton::new(&obj, o.clone()).unwrap();
+        let mut y = near.clone();
+        let rp = plain.minimize(&obj, &mut y).unwrap();
+        assert!(rp.converged && rp.factorizations >= 1 && rp.reused_factor_steps == 0);
+        assert!(max_diff(&x, &y) <= 1e-8);
+
+        // Far: a factor made at another point contracts too slowly and Newton takes over.
+        let mut newton = Newton::new(&obj, o).unwrap();
+        newton.set_reuse_factor(8);
+        let far = vec![-0.5; n];
+        newton.factorize_at(&obj, &far).unwrap();
+        let mut z = vec![0.0; n];
+        let rep = newton.minimize(&obj, &mut z).unwrap();
+        assert!(rep.converged, "{rep:?}");
+        assert!(rep.factorizations >= 1, "{rep:?}");
+        assert!(rep.reused_factor_steps < rep.iterations, "{rep:?}");
+        assert!(max_diff(&z, &ones) <= 1e-8, "{z:?}");
     }
 
     /// Translation-invariant chain of nonlinear 1D springs of rest length 0.7.
