@@ -557,18 +557,23 @@ fn forward_c(l: u32, z: Complex64, j0: Complex64, j1: Complex64) -> (Complex64, 
     let (mut a, mut b) = (j0, j1);
     if (1e-100..=1e100).contains(&big_c(z)) {
         let (wh, wl) = debye::recip_dd(z);
-        for k in 1..=l {
-            let t = b * odd(k);
+        // c = 2k + 1 as a float counter (exact below 2^53).
+        let mut c = 3.0;
+        for _ in 0..l {
+            let t = b * c;
             let nb = (t * wh + t * wl) - a;
             a = b;
             b = nb;
+            c += 2.0;
         }
         return (a, b);
     }
-    for k in 1..=l {
-        let nb = cdiv(b * odd(k), z) - a;
+    let mut c = 3.0;
+    for _ in 0..l {
+        let nb = cdiv(b * c, z) - a;
         a = b;
         b = nb;
+        c += 2.0;
     }
     (a, b)
 }

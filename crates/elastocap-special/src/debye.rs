@@ -292,13 +292,25 @@ fn sqrt_lower(a: f64, b: f64) -> Complex64 {
 
 /// `1/z = wh + wl` to ~1e-32 relative, for `1e-100 ≤ |z| ≤ 1e100`: multiplying by both
 /// parts acts like an exact division by `z` (a once-rounded `1/z` alone would perturb `z`).
+///
+/// `wh = z̄/|z|²` (relative error `δ ≤ 3ε`), and the residual `e = 1 − z·wh` (`|e| ≤ 3ε`) is
+/// formed exactly from error-free products: `Re(z·wh) = s + (a_l − b_l)` with `s` the two-sum
+/// of the high parts, where `1 − s` is exact (Sterbenz, `s ∈ [1/2, 2]`); the high parts of
+/// `Im(z·wh)` are opposite to within `3ε`, so their sum is exact (Sterbenz). Then
+/// `wl = e·wh` instead of `e/z`: that relative change in `wl` is `|e| ≤ 3ε`, i.e. `≤ 9ε²` of
+/// `1/z` (plus the rounding of the small sums, `O(ε²)`).
 #[inline]
 pub(crate) fn recip_dd(z: Complex64) -> (Complex64, Complex64) {
-    let wh = Complex64::new(1.0, 0.0) / z;
-    let pr = two_prod(z.re, wh.re).sub(two_prod(z.im, wh.im));
-    let pi = two_prod(z.re, wh.im).add(two_prod(z.im, wh.re));
-    let wl = Complex64::new(Dd::new(1.0).sub(pr).hi, -pi.hi - pi.lo) / z;
-    (wh, wl)
+    let inv_n = 1.0 / z.norm_sqr();
+    let wh = Complex64::new(z.re * inv_n, -z.im * inv_n);
+    let a = two_prod(z.re, wh.re);
+    let b = two_prod(z.im, wh.im);
+    let d = two_prod(z.re, wh.im);
+    let g = two_prod(z.im, wh.re);
+    let s = two_sum(a.hi, -b.hi);
+    let e_re = ((1.0 - s.hi) - s.lo) - (a.lo - b.lo);
+    let e_im = -(d.hi + g.hi) - (d.lo + g.lo);
+    (wh, Complex64::new(e_re, e_im) * wh)
 }
 
 /// `1/√(−w)` (principal branch, as [`csqrt`] gives it, signed zeros included) from
@@ -872,6 +884,45 @@ pub(crate) fn re_e(m: u32, z: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `recip_dd(z)` multiplied back: `z·(wh + wl) = 1` to ~1e-31 (the residual of the
+    /// double-double product), on and off the axes and at extreme magnitudes.
+    #[test]
+    fn recip_dd_is_a_double_double_reciprocal() {
+        let vals = [
+            -3.5,
+            -1.0,
+            -0.0,
+            0.0,
+            1e-90,
+            0.25,
+            2.0,
+            699.0,
+            1e90,
+            1.0 / 3.0,
+        ];
+        for &a in &vals {
+            for &b in &vals {
+                let z = Complex64::new(a, b);
+                if z.norm() < 1e-100 {
+                    continue;
+                }
+                let (wh, wl) = recip_dd(z);
+                // Re, Im of z·wh exactly (two-products), then + z·wl.
+                let re = two_prod(z.re, wh.re)
+                    .sub(two_prod(z.im, wh.im))
+                    .add(Dd::new((z * wl).re));
+                let im = two_prod(z.re, wh.im)
+                    .add(two_prod(z.im, wh.re))
+                    .add(Dd::new((z * wl).im));
+                let er = re.sub(Dd::new(1.0));
+                assert!(
+                    (er.hi + er.lo).abs() < 1e-30 && (im.hi + im.lo).abs() < 1e-30,
+                    "z = {z}: {re:?} {im:?}"
+                );
+            }
+        }
+    }
 
     /// `inv_sqrt_neg` is `1/csqrt(−w)` to rounding, on every side of the cut and for signed
     /// zeros, so the shared square root changes no branch of the second Debye term.
