@@ -24,7 +24,8 @@
 //! Rounding: `|E|` reaches ~10³ (`j_l` spans 10^±300), so an ordinary double `E` would carry an
 //! absolute error ~1e-13, i.e. a relative error 1e-13 in `j_l`. `E` is therefore formed from the
 //! exact input in double-double: `ν² − z²` with error-free products, one Newton step for `R`,
-//! `ln|q|` by argument reduction to `[1/√2, √2]` and the `atanh` series, `arg q` by reduction to
+//! `ln|q| = ½ ln(|ν+R|²/|z|²)` by argument reduction of that quotient to `[1/√2, √2]` (the
+//! quotient itself is never formed) and the `atanh` series, `arg q` by reduction to
 //! `atan(j/8)` and the `atan` series; its absolute error is ~1e-19·|E|.
 
 use crate::debye_coeffs::{ATAN_J8, HALF_PI, K_MAX, LN2, OFF, P};
@@ -201,12 +202,24 @@ fn ln_dd(x: f64) -> Dd {
     let num = f - 1.0;
     let den = two_sum(f, 1.0);
     let uh = num / den.hi;
-    let t = odd_series(uh * uh, 12, false);
     // u = uh + ul exactly to first order: ul = (num − uh·den)/den.
     let ul = Dd::new(num).sub(den.mul_f(uh)).hi / den.hi;
+    ln_from_atanh(k, uh, ul)
+}
+
+/// `k ln 2 + 2 atanh(u)` for `u = uh + ul`, `|u| ≤ 0.1716` (the reduced form of [`ln_dd`]):
+/// `2 atanh u = 2u (1 + u²/3 + u⁴/5 + …)`; `Σ_{n=1}^{12} u^{2n}/(2n+1)` leaves
+/// `< u^26/27 < 1e-21`, and the series part (`≤ 0.0034`) is evaluated in double precision at
+/// `uh`. Its change from `uh` to `u` is `ul·2u²/(1 − u²)` (`d(2 atanh u − 2u)/du`), up to
+/// `0.06·|ul|` (`~1e-18` for `|ul| ~ 1.5ε|u|`), so it is added as `2 ul u²(1 + u²)`, leaving
+/// `< 2|ul|u⁶/(1 − u²) < 2e-21`.
+#[inline]
+fn ln_from_atanh(k: i64, uh: f64, ul: f64) -> Dd {
+    let u2 = uh * uh;
+    let t = odd_series(u2, 12, false);
     let lnf = Dd {
         hi: 2.0 * uh,
-        lo: 2.0 * ul,
+        lo: 2.0 * ul + 2.0 * ul * u2 * (1.0 + u2),
     }
     .add(Dd::new(2.0 * uh * t));
     let kf = k as f64;
@@ -218,6 +231,34 @@ fn ln_dd(x: f64) -> Dd {
     .add(lnf)
 }
 
+/// `ln(a/b)` for positive double-doubles with `a.hi/b.hi` a normal number and `a.hi`,
+/// `b.hi ≥ 1e-290` (so that `b·2^k` below stays normal), to ~1e-19 relative.
+///
+/// The quotient is never formed: with `2^k` the power of two that brings `f = a/(b 2^k)` into
+/// `[1/√2, √2]` (found from the once-rounded `a.hi/b.hi`; being off by one rounding moves `f`
+/// out of that range by `≤ 2ε`, which the series bound absorbs), `b 2^k` is exact and
+/// `u = (f − 1)/(f + 1) = (a − b 2^k)/(a + b 2^k)` comes from two double-double sums and one
+/// reciprocal. `uh = num·(1/den)` is within `1.5ε` of `u`, and `ul = (num − den·uh)/den` (the
+/// residual formed in double-double, absolute error `~ε²|a|`) restores `u` to `~2ε²` absolute,
+/// as in [`ln_dd`]; a dd quotient `a/b` followed by [`ln_dd`] costs three more divisions.
+fn ln_ratio_dd(a: Dd, b: Dd) -> Dd {
+    let t = a.hi / b.hi;
+    // t = m·2^k, m ∈ [1, 2) (t normal and positive): read off the bits.
+    let bits = t.to_bits();
+    let mut k = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    if f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52)) > std::f64::consts::SQRT_2 {
+        k += 1;
+    }
+    // 2^k is normal: |k| ≤ 1023 for a normal t.
+    let bs = scale2(b, f64::from_bits(((1023 + k) as u64) << 52));
+    let num = a.sub(bs);
+    let den = a.add(bs);
+    let inv = 1.0 / den.hi;
+    let uh = num.hi * inv;
+    let ul = num.sub(den.mul_f(uh)).hi * inv;
+    ln_from_atanh(k, uh, ul)
+}
+
 /// `atan(y/x)` for `0 ≤ y ≤ x`, `x > 0` (double-double), to ~1e-19 relative.
 fn atan_dd01(y: Dd, x: Dd) -> Dd {
     let j = ((y.hi / x.hi) * 8.0 + 0.5) as usize;
@@ -226,10 +267,13 @@ fn atan_dd01(y: Dd, x: Dd) -> Dd {
     // r = (y − c x)/(x + c y) = tan(θ − atan c), |r| ≤ 1/16.
     let num = y.sub(x.mul_short(c));
     let den = x.add(y.mul_short(c));
-    let rh = num.hi / den.hi;
+    // One reciprocal for both quotients: `rh` is within 1.5ε of r, and the residual
+    // `num − den·rh` (double-double) restores it, `rl` to relative ε (`~2.5ε²|r|` overall).
+    let inv = 1.0 / den.hi;
+    let rh = num.hi * inv;
     // atan r = r (1 − r²/3 + r⁴/5 − …); 9 terms leave < r^20/21 < 1e-25.
     let t = odd_series(rh * rh, 9, true);
-    let rl = num.sub(den.mul_f(rh)).hi / den.hi;
+    let rl = num.sub(den.mul_f(rh)).hi * inv;
     let (ah, al) = ATAN_J8[j];
     Dd { hi: ah, lo: al }
         .add(Dd { hi: rh, lo: rl })
@@ -551,7 +595,13 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     // Newton step for R in double-double: R = R0 + (D − R0²)/(2 R0).
     let rr = two_prod(r0.re, r0.re).sub(two_prod(r0.im, r0.im));
     let ri = scale2(two_prod(r0.re, r0.im), 2.0);
-    let res = Complex64::new(dre.sub(rr).hi, dim.sub(ri).hi);
+    // D − R0², componentwise: the high parts differ by at most |D − R0²| + ulps ≤ 4ε|D|, so
+    // their difference rounds with error ≤ 4ε²|D| (no double-double subtraction needed), and
+    // the low parts add ≤ ε²|D|: the corrected R is off by ≤ 3ε²|R|.
+    let res = Complex64::new(
+        (dre.hi - rr.hi) + (dre.lo - rr.lo),
+        (dim.hi - ri.hi) + (dim.lo - ri.lo),
+    );
     let dl = res * r0.conj() * (0.5 * inv_r2);
     let r_re = two_sum(r0.re, dl.re);
     let r_im = two_sum(r0.im, dl.im);
@@ -560,8 +610,7 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let n_im = r_im;
     let n2 = n_re.mul(n_re).add(n_im.mul(n_im));
     let z2 = x2.add(y2);
-    let rho = n2.div(z2);
-    let lnrho = ln_dd(rho.hi).add(Dd::new(rho.lo / rho.hi));
+    let lnrho = ln_ratio_dd(n2, z2);
     let l_re = Dd {
         hi: 0.5 * lnrho.hi,
         lo: 0.5 * lnrho.lo,
@@ -884,6 +933,58 @@ pub(crate) fn re_e(m: u32, z: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `ln_ratio_dd(a, b)` agrees with `ln_dd` of the double-double quotient to the rounding of
+    /// the series part (`2e-18` absolute), across the range-reduction boundaries (`a/b` at powers of two, at `√2·2^k`,
+    /// equal to 1) and with non-zero low parts.
+    #[test]
+    fn ln_ratio_dd_matches_ln_of_the_quotient() {
+        let sqrt2 = std::f64::consts::SQRT_2;
+        let mut cases = vec![];
+        for &b in &[1.0, 3.0, 0.37, 7.5e5, 1.0e-3, 1.0e40] {
+            for &f in &[
+                1.0,
+                1.0 + 1e-15,
+                1.0 - 1e-15,
+                2.0,
+                0.5,
+                sqrt2,
+                sqrt2 * (1.0 + 2e-16),
+                sqrt2 * (1.0 - 2e-16),
+                1.0 / sqrt2,
+                3.7,
+                1e-20,
+                1e25,
+                0.99,
+            ] {
+                cases.push((
+                    Dd {
+                        hi: b * f,
+                        lo: b * f * 3e-17,
+                    },
+                    Dd {
+                        hi: b,
+                        lo: b * -4e-17,
+                    },
+                ));
+                cases.push((Dd::new(b * f), Dd::new(b)));
+            }
+        }
+        for (a, b) in cases {
+            let got = ln_ratio_dd(a, b);
+            let q = a.div(b);
+            let want = ln_dd(q.hi).add(Dd::new(q.lo / q.hi));
+            let diff = got.sub(want);
+            // Both carry the double-precision rounding of the series part (`≤ 0.0034`).
+            let tol = 2e-18;
+            assert!(
+                (diff.hi + diff.lo).abs() <= tol,
+                "a = {a:?}, b = {b:?}: {got:?} vs {want:?}"
+            );
+        }
+        let z = ln_ratio_dd(Dd::new(5.0), Dd::new(5.0));
+        assert_eq!((z.hi, z.lo), (0.0, 0.0));
+    }
 
     /// `recip_dd(z)` multiplied back: `z·(wh + wl) = 1` to ~1e-31 (the residual of the
     /// double-double product), on and off the axes and at extreme magnitudes.
