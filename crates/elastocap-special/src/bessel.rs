@@ -150,7 +150,7 @@ pub fn spherical_jn(l: u32, z: Complex64) -> Complex64 {
             series_c(l, z, false)
         };
     }
-    if l >= 2 {
+    if l >= 2 && series::long_may_apply(l, r2) {
         if let Some(v) = series::jn_c_long(l, z) {
             return v;
         }

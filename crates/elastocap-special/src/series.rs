@@ -131,6 +131,14 @@ fn powu(zh: Complex64, l: u32) -> Complex64 {
     (a * b) * (c * d)
 }
 
+/// A necessary condition for [`jn_c_long`] to apply, from `|z|²` alone (no complex square):
+/// `|z|²/4 ≤ U_LONG (l + 3/2)` with a relative margin of `1e-12` over the rounding of
+/// `|z²/4|`, so that `jn_c_long` itself makes every decision it made before.
+#[inline]
+pub(crate) fn long_may_apply(l: u32, abs2: f64) -> bool {
+    l <= L_TAB && 0.25 * abs2 <= U_LONG * (f64::from(l) + 1.5) * (1.0 + 1e-12)
+}
+
 /// `j_l(z)` by the 33-term series for `l ≤ L_TAB` and `|z|²/4 ≤ U_LONG (l + 3/2)`, or `None`
 /// where the terms cancel by more than a factor [`LOSS_MAX`] (near the real axis for larger
 /// `|z|`). Error `≲ LOSS_MAX · 4ε` from the sum plus `√l·ε` from `z^l`.
