@@ -147,6 +147,23 @@ impl Dd {
     }
 }
 
+/// The coefficients of `P_k` as rows of a square table (`ROWS[k][j]`, `j ≤ k`, zero beyond):
+/// the same values as `P[OFF[k]..OFF[k + 1]]`, indexed without per-row slice bounds.
+const ROWS: [[f64; K_MAX + 1]; K_MAX + 1] = {
+    let mut t = [[0.0; K_MAX + 1]; K_MAX + 1];
+    let mut k = 0;
+    while k <= K_MAX {
+        assert!(OFF[k + 1] - OFF[k] == k + 1);
+        let mut j = 0;
+        while j <= k {
+            t[k][j] = P[OFF[k] + j];
+            j += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
 /// `1/(2n+1)`, `n = 1..=12` (the `atanh` series).
 const INV_ODD: [f64; 12] = [
     1.0 / 3.0,
@@ -567,13 +584,13 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     for k in 1..=K_MAX {
         pw *= a;
         qp[k] = qp[k - 1] * q;
-        let c = &P[OFF[k]..OFF[k + 1]];
-        let (mut hr, mut hi) = (0.0, 0.0);
-        for (cj, qj) in c.iter().zip(&qp[..=k]) {
-            hr += cj * qj.re;
-            hi += cj * qj.im;
+        // Both components in one accumulator (the same operations as two real dot products,
+        // in packed arithmetic).
+        let mut h = Complex64::new(0.0, 0.0);
+        for (cj, qj) in ROWS[k][..=k].iter().zip(&qp[..=k]) {
+            h += qj * *cj;
         }
-        let t = pw * Complex64::new(hr, hi);
+        let t = pw * h;
         if k % 2 == 0 {
             se += t;
         } else {
@@ -662,8 +679,11 @@ fn sum_real(a: f64, q: f64, rot: bool) -> Option<(f64, f64)> {
     for k in 1..=K_MAX {
         pw *= a;
         qp[k] = qp[k - 1] * q;
-        let c = &P[OFF[k]..OFF[k + 1]];
-        let h: f64 = c.iter().zip(&qp[..=k]).map(|(c, q)| c * q).sum();
+        let h: f64 = ROWS[k][..=k]
+            .iter()
+            .zip(&qp[..=k])
+            .map(|(c, q)| c * q)
+            .sum();
         let t = if rot && k % 4 >= 2 { -pw * h } else { pw * h };
         if k % 2 == 0 {
             se += t;

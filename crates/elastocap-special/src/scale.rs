@@ -47,12 +47,22 @@ pub(crate) fn mul_exp2(m: f64, y: f64, p: i64) -> f64 {
 }
 
 /// `m · e^y · 2^p` computed without spurious overflow or underflow (complex).
-pub(crate) fn mul_exp2_c(m: Complex64, mut y: f64, mut p: i64) -> Complex64 {
+///
+/// The common case (`p = 0`, `|y| ≤ 700`) is inlined into the callers; the rest is
+/// [`mul_exp2_c_slow`].
+#[inline]
+pub(crate) fn mul_exp2_c(m: Complex64, y: f64, p: i64) -> Complex64 {
     if p == 0 && y.abs() <= 700.0 {
         // e^y is a normal number: one rounding, overflow/underflow only where the true value
         // leaves the range (also covers NaN in m; NaN y fails the test).
         return m * y.exp();
     }
+    mul_exp2_c_slow(m, y, p)
+}
+
+/// [`mul_exp2_c`] outside its inlined common case.
+#[inline(never)]
+fn mul_exp2_c_slow(m: Complex64, mut y: f64, mut p: i64) -> Complex64 {
     if m.re.is_nan() || m.im.is_nan() || y.is_nan() {
         return Complex64::new(f64::NAN, f64::NAN);
     }
