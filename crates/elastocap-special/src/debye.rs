@@ -374,6 +374,20 @@ pub(crate) fn recip_dd(z: Complex64) -> (Complex64, Complex64) {
     (wh, Complex64::new(e_re, e_im) * wh)
 }
 
+/// `1/|z|² = sh + sl` to ~1e-32 relative, for `1e-100 ≤ |z| ≤ 1e100`: `|z|²` from
+/// error-free squares (double-double, relative error `~ε²`), `sh` its rounded reciprocal, and
+/// `sl = (1 − |z|²·sh)·sh` with the residual from an error-free product (`1 − p_hi` is exact by
+/// Sterbenz, `p_hi ∈ [1/2, 2]`; the residual is `≤ 2ε`, so using `·sh` instead of `/|z|²`
+/// changes `sl` by `≤ 2ε` of itself, `~4ε²` of `1/|z|²`).
+#[inline]
+pub(crate) fn recip_abs2_dd(z: Complex64) -> (f64, f64) {
+    let n = two_prod(z.re, z.re).add(two_prod(z.im, z.im));
+    let sh = 1.0 / n.hi;
+    let p = two_prod(n.hi, sh);
+    let r = ((1.0 - p.hi) - p.lo) - n.lo * sh;
+    (sh, r * sh)
+}
+
 /// `1/√(−w)` (principal branch, as [`csqrt`] gives it, signed zeros included) from
 /// `1/√w`: `√(−w) = −i√w` where `Im w` has a positive sign (`+0` included: then `−w` has
 /// `Im = −0`, below the cut) and `+i√w` where it has a negative sign.
@@ -1004,6 +1018,35 @@ mod tests {
         }
         let z = ln_ratio_dd(Dd::new(5.0), Dd::new(5.0));
         assert_eq!((z.hi, z.lo), (0.0, 0.0));
+    }
+
+    /// `recip_abs2_dd(z)` multiplied back: `|z|²·(sh + sl) = 1` to ~1e-30.
+    #[test]
+    fn recip_abs2_dd_is_a_double_double_reciprocal() {
+        let vals = [
+            -3.5,
+            -1.0,
+            -0.0,
+            0.0,
+            1e-90,
+            0.25,
+            2.0,
+            699.0,
+            1e90,
+            1.0 / 3.0,
+        ];
+        for &a in &vals {
+            for &b in &vals {
+                let z = Complex64::new(a, b);
+                if z.norm() < 1e-100 {
+                    continue;
+                }
+                let (sh, sl) = recip_abs2_dd(z);
+                let n = two_prod(z.re, z.re).add(two_prod(z.im, z.im));
+                let prod = n.mul(Dd { hi: sh, lo: sl }).sub(Dd::new(1.0));
+                assert!((prod.hi + prod.lo).abs() < 1e-30, "z = {z}: {prod:?}");
+            }
+        }
     }
 
     /// `recip_dd(z)` multiplied back: `z·(wh + wl) = 1` to ~1e-31 (the residual of the
