@@ -24,7 +24,8 @@
 //! Rounding: `|E|` reaches ~10³ (`j_l` spans 10^±300), so an ordinary double `E` would carry an
 //! absolute error ~1e-13, i.e. a relative error 1e-13 in `j_l`. `E` is therefore formed from the
 //! exact input in double-double: `ν² − z²` with error-free products, one Newton step for `R`,
-//! `ln|q|` by argument reduction to `[1/√2, √2]` and the `atanh` series, `arg q` by reduction to
+//! `ln|q| = ½ ln(|ν+R|²/|z|²)` by argument reduction of that quotient to `[1/√2, √2]` (the
+//! quotient itself is never formed) and the `atanh` series, `arg q` by reduction to
 //! `atan(j/8)` and the `atan` series; its absolute error is ~1e-19·|E|.
 
 use crate::debye_coeffs::{ATAN_J8, HALF_PI, K_MAX, LN2, OFF, P};
@@ -146,6 +147,23 @@ impl Dd {
     }
 }
 
+/// The coefficients of `P_k` as rows of a square table (`ROWS[k][j]`, `j ≤ k`, zero beyond):
+/// the same values as `P[OFF[k]..OFF[k + 1]]`, indexed without per-row slice bounds.
+const ROWS: [[f64; K_MAX + 1]; K_MAX + 1] = {
+    let mut t = [[0.0; K_MAX + 1]; K_MAX + 1];
+    let mut k = 0;
+    while k <= K_MAX {
+        assert!(OFF[k + 1] - OFF[k] == k + 1);
+        let mut j = 0;
+        while j <= k {
+            t[k][j] = P[OFF[k] + j];
+            j += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
 /// `1/(2n+1)`, `n = 1..=12` (the `atanh` series).
 const INV_ODD: [f64; 12] = [
     1.0 / 3.0,
@@ -201,12 +219,24 @@ fn ln_dd(x: f64) -> Dd {
     let num = f - 1.0;
     let den = two_sum(f, 1.0);
     let uh = num / den.hi;
-    let t = odd_series(uh * uh, 12, false);
     // u = uh + ul exactly to first order: ul = (num − uh·den)/den.
     let ul = Dd::new(num).sub(den.mul_f(uh)).hi / den.hi;
+    ln_from_atanh(k, uh, ul)
+}
+
+/// `k ln 2 + 2 atanh(u)` for `u = uh + ul`, `|u| ≤ 0.1716` (the reduced form of [`ln_dd`]):
+/// `2 atanh u = 2u (1 + u²/3 + u⁴/5 + …)`; `Σ_{n=1}^{12} u^{2n}/(2n+1)` leaves
+/// `< u^26/27 < 1e-21`, and the series part (`≤ 0.0034`) is evaluated in double precision at
+/// `uh`. Its change from `uh` to `u` is `ul·2u²/(1 − u²)` (`d(2 atanh u − 2u)/du`), up to
+/// `0.06·|ul|` (`~1e-18` for `|ul| ~ 1.5ε|u|`), so it is added as `2 ul u²(1 + u²)`, leaving
+/// `< 2|ul|u⁶/(1 − u²) < 2e-21`.
+#[inline]
+fn ln_from_atanh(k: i64, uh: f64, ul: f64) -> Dd {
+    let u2 = uh * uh;
+    let t = odd_series(u2, 12, false);
     let lnf = Dd {
         hi: 2.0 * uh,
-        lo: 2.0 * ul,
+        lo: 2.0 * ul + 2.0 * ul * u2 * (1.0 + u2),
     }
     .add(Dd::new(2.0 * uh * t));
     let kf = k as f64;
@@ -218,6 +248,34 @@ fn ln_dd(x: f64) -> Dd {
     .add(lnf)
 }
 
+/// `ln(a/b)` for positive double-doubles with `a.hi/b.hi` a normal number and `a.hi`,
+/// `b.hi ≥ 1e-290` (so that `b·2^k` below stays normal), to ~1e-19 relative.
+///
+/// The quotient is never formed: with `2^k` the power of two that brings `f = a/(b 2^k)` into
+/// `[1/√2, √2]` (found from the once-rounded `a.hi/b.hi`; being off by one rounding moves `f`
+/// out of that range by `≤ 2ε`, which the series bound absorbs), `b 2^k` is exact and
+/// `u = (f − 1)/(f + 1) = (a − b 2^k)/(a + b 2^k)` comes from two double-double sums and one
+/// reciprocal. `uh = num·(1/den)` is within `1.5ε` of `u`, and `ul = (num − den·uh)/den` (the
+/// residual formed in double-double, absolute error `~ε²|a|`) restores `u` to `~2ε²` absolute,
+/// as in [`ln_dd`]; a dd quotient `a/b` followed by [`ln_dd`] costs three more divisions.
+fn ln_ratio_dd(a: Dd, b: Dd) -> Dd {
+    let t = a.hi / b.hi;
+    // t = m·2^k, m ∈ [1, 2) (t normal and positive): read off the bits.
+    let bits = t.to_bits();
+    let mut k = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    if f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52)) > std::f64::consts::SQRT_2 {
+        k += 1;
+    }
+    // 2^k is normal: |k| ≤ 1023 for a normal t.
+    let bs = scale2(b, f64::from_bits(((1023 + k) as u64) << 52));
+    let num = a.sub(bs);
+    let den = a.add(bs);
+    let inv = 1.0 / den.hi;
+    let uh = num.hi * inv;
+    let ul = num.sub(den.mul_f(uh)).hi * inv;
+    ln_from_atanh(k, uh, ul)
+}
+
 /// `atan(y/x)` for `0 ≤ y ≤ x`, `x > 0` (double-double), to ~1e-19 relative.
 fn atan_dd01(y: Dd, x: Dd) -> Dd {
     let j = ((y.hi / x.hi) * 8.0 + 0.5) as usize;
@@ -226,10 +284,13 @@ fn atan_dd01(y: Dd, x: Dd) -> Dd {
     // r = (y − c x)/(x + c y) = tan(θ − atan c), |r| ≤ 1/16.
     let num = y.sub(x.mul_short(c));
     let den = x.add(y.mul_short(c));
-    let rh = num.hi / den.hi;
+    // One reciprocal for both quotients: `rh` is within 1.5ε of r, and the residual
+    // `num − den·rh` (double-double) restores it, `rl` to relative ε (`~2.5ε²|r|` overall).
+    let inv = 1.0 / den.hi;
+    let rh = num.hi * inv;
     // atan r = r (1 − r²/3 + r⁴/5 − …); 9 terms leave < r^20/21 < 1e-25.
     let t = odd_series(rh * rh, 9, true);
-    let rl = num.sub(den.mul_f(rh)).hi / den.hi;
+    let rl = num.sub(den.mul_f(rh)).hi * inv;
     let (ah, al) = ATAN_J8[j];
     Dd { hi: ah, lo: al }
         .add(Dd { hi: rh, lo: rl })
@@ -292,13 +353,39 @@ fn sqrt_lower(a: f64, b: f64) -> Complex64 {
 
 /// `1/z = wh + wl` to ~1e-32 relative, for `1e-100 ≤ |z| ≤ 1e100`: multiplying by both
 /// parts acts like an exact division by `z` (a once-rounded `1/z` alone would perturb `z`).
+///
+/// `wh = z̄/|z|²` (relative error `δ ≤ 3ε`), and the residual `e = 1 − z·wh` (`|e| ≤ 3ε`) is
+/// formed exactly from error-free products: `Re(z·wh) = s + (a_l − b_l)` with `s` the two-sum
+/// of the high parts, where `1 − s` is exact (Sterbenz, `s ∈ [1/2, 2]`); the high parts of
+/// `Im(z·wh)` are opposite to within `3ε`, so their sum is exact (Sterbenz). Then
+/// `wl = e·wh` instead of `e/z`: that relative change in `wl` is `|e| ≤ 3ε`, i.e. `≤ 9ε²` of
+/// `1/z` (plus the rounding of the small sums, `O(ε²)`).
 #[inline]
 pub(crate) fn recip_dd(z: Complex64) -> (Complex64, Complex64) {
-    let wh = Complex64::new(1.0, 0.0) / z;
-    let pr = two_prod(z.re, wh.re).sub(two_prod(z.im, wh.im));
-    let pi = two_prod(z.re, wh.im).add(two_prod(z.im, wh.re));
-    let wl = Complex64::new(Dd::new(1.0).sub(pr).hi, -pi.hi - pi.lo) / z;
-    (wh, wl)
+    let inv_n = 1.0 / z.norm_sqr();
+    let wh = Complex64::new(z.re * inv_n, -z.im * inv_n);
+    let a = two_prod(z.re, wh.re);
+    let b = two_prod(z.im, wh.im);
+    let d = two_prod(z.re, wh.im);
+    let g = two_prod(z.im, wh.re);
+    let s = two_sum(a.hi, -b.hi);
+    let e_re = ((1.0 - s.hi) - s.lo) - (a.lo - b.lo);
+    let e_im = -(d.hi + g.hi) - (d.lo + g.lo);
+    (wh, Complex64::new(e_re, e_im) * wh)
+}
+
+/// `1/|z|² = sh + sl` to ~1e-32 relative, for `1e-100 ≤ |z| ≤ 1e100`: `|z|²` from
+/// error-free squares (double-double, relative error `~ε²`), `sh` its rounded reciprocal, and
+/// `sl = (1 − |z|²·sh)·sh` with the residual from an error-free product (`1 − p_hi` is exact by
+/// Sterbenz, `p_hi ∈ [1/2, 2]`; the residual is `≤ 2ε`, so using `·sh` instead of `/|z|²`
+/// changes `sl` by `≤ 2ε` of itself, `~4ε²` of `1/|z|²`).
+#[inline]
+pub(crate) fn recip_abs2_dd(z: Complex64) -> (f64, f64) {
+    let n = two_prod(z.re, z.re).add(two_prod(z.im, z.im));
+    let sh = 1.0 / n.hi;
+    let p = two_prod(n.hi, sh);
+    let r = ((1.0 - p.hi) - p.lo) - n.lo * sh;
+    (sh, r * sh)
 }
 
 /// `1/√(−w)` (principal branch, as [`csqrt`] gives it, signed zeros included) from
@@ -511,13 +598,13 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     for k in 1..=K_MAX {
         pw *= a;
         qp[k] = qp[k - 1] * q;
-        let c = &P[OFF[k]..OFF[k + 1]];
-        let (mut hr, mut hi) = (0.0, 0.0);
-        for (cj, qj) in c.iter().zip(&qp[..=k]) {
-            hr += cj * qj.re;
-            hi += cj * qj.im;
+        // Both components in one accumulator (the same operations as two real dot products,
+        // in packed arithmetic).
+        let mut h = Complex64::new(0.0, 0.0);
+        for (cj, qj) in ROWS[k][..=k].iter().zip(&qp[..=k]) {
+            h += qj * *cj;
         }
-        let t = pw * Complex64::new(hr, hi);
+        let t = pw * h;
         if k % 2 == 0 {
             se += t;
         } else {
@@ -539,7 +626,13 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     // Newton step for R in double-double: R = R0 + (D − R0²)/(2 R0).
     let rr = two_prod(r0.re, r0.re).sub(two_prod(r0.im, r0.im));
     let ri = scale2(two_prod(r0.re, r0.im), 2.0);
-    let res = Complex64::new(dre.sub(rr).hi, dim.sub(ri).hi);
+    // D − R0², componentwise: the high parts differ by at most |D − R0²| + ulps ≤ 4ε|D|, so
+    // their difference rounds with error ≤ 4ε²|D| (no double-double subtraction needed), and
+    // the low parts add ≤ ε²|D|: the corrected R is off by ≤ 3ε²|R|.
+    let res = Complex64::new(
+        (dre.hi - rr.hi) + (dre.lo - rr.lo),
+        (dim.hi - ri.hi) + (dim.lo - ri.lo),
+    );
     let dl = res * r0.conj() * (0.5 * inv_r2);
     let r_re = two_sum(r0.re, dl.re);
     let r_im = two_sum(r0.im, dl.im);
@@ -548,8 +641,7 @@ fn parts(l: u32, z: Complex64) -> Option<(Complex64, f64)> {
     let n_im = r_im;
     let n2 = n_re.mul(n_re).add(n_im.mul(n_im));
     let z2 = x2.add(y2);
-    let rho = n2.div(z2);
-    let lnrho = ln_dd(rho.hi).add(Dd::new(rho.lo / rho.hi));
+    let lnrho = ln_ratio_dd(n2, z2);
     let l_re = Dd {
         hi: 0.5 * lnrho.hi,
         lo: 0.5 * lnrho.lo,
@@ -601,8 +693,11 @@ fn sum_real(a: f64, q: f64, rot: bool) -> Option<(f64, f64)> {
     for k in 1..=K_MAX {
         pw *= a;
         qp[k] = qp[k - 1] * q;
-        let c = &P[OFF[k]..OFF[k + 1]];
-        let h: f64 = c.iter().zip(&qp[..=k]).map(|(c, q)| c * q).sum();
+        let h: f64 = ROWS[k][..=k]
+            .iter()
+            .zip(&qp[..=k])
+            .map(|(c, q)| c * q)
+            .sum();
         let t = if rot && k % 4 >= 2 { -pw * h } else { pw * h };
         if k % 2 == 0 {
             se += t;
@@ -872,6 +967,126 @@ pub(crate) fn re_e(m: u32, z: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `ln_ratio_dd(a, b)` agrees with `ln_dd` of the double-double quotient to the rounding of
+    /// the series part (`2e-18` absolute), across the range-reduction boundaries (`a/b` at powers of two, at `√2·2^k`,
+    /// equal to 1) and with non-zero low parts.
+    #[test]
+    fn ln_ratio_dd_matches_ln_of_the_quotient() {
+        let sqrt2 = std::f64::consts::SQRT_2;
+        let mut cases = vec![];
+        for &b in &[1.0, 3.0, 0.37, 7.5e5, 1.0e-3, 1.0e40] {
+            for &f in &[
+                1.0,
+                1.0 + 1e-15,
+                1.0 - 1e-15,
+                2.0,
+                0.5,
+                sqrt2,
+                sqrt2 * (1.0 + 2e-16),
+                sqrt2 * (1.0 - 2e-16),
+                1.0 / sqrt2,
+                3.7,
+                1e-20,
+                1e25,
+                0.99,
+            ] {
+                cases.push((
+                    Dd {
+                        hi: b * f,
+                        lo: b * f * 3e-17,
+                    },
+                    Dd {
+                        hi: b,
+                        lo: b * -4e-17,
+                    },
+                ));
+                cases.push((Dd::new(b * f), Dd::new(b)));
+            }
+        }
+        for (a, b) in cases {
+            let got = ln_ratio_dd(a, b);
+            let q = a.div(b);
+            let want = ln_dd(q.hi).add(Dd::new(q.lo / q.hi));
+            let diff = got.sub(want);
+            // Both carry the double-precision rounding of the series part (`≤ 0.0034`).
+            let tol = 2e-18;
+            assert!(
+                (diff.hi + diff.lo).abs() <= tol,
+                "a = {a:?}, b = {b:?}: {got:?} vs {want:?}"
+            );
+        }
+        let z = ln_ratio_dd(Dd::new(5.0), Dd::new(5.0));
+        assert_eq!((z.hi, z.lo), (0.0, 0.0));
+    }
+
+    /// `recip_abs2_dd(z)` multiplied back: `|z|²·(sh + sl) = 1` to ~1e-30.
+    #[test]
+    fn recip_abs2_dd_is_a_double_double_reciprocal() {
+        let vals = [
+            -3.5,
+            -1.0,
+            -0.0,
+            0.0,
+            1e-90,
+            0.25,
+            2.0,
+            699.0,
+            1e90,
+            1.0 / 3.0,
+        ];
+        for &a in &vals {
+            for &b in &vals {
+                let z = Complex64::new(a, b);
+                if z.norm() < 1e-100 {
+                    continue;
+                }
+                let (sh, sl) = recip_abs2_dd(z);
+                let n = two_prod(z.re, z.re).add(two_prod(z.im, z.im));
+                let prod = n.mul(Dd { hi: sh, lo: sl }).sub(Dd::new(1.0));
+                assert!((prod.hi + prod.lo).abs() < 1e-30, "z = {z}: {prod:?}");
+            }
+        }
+    }
+
+    /// `recip_dd(z)` multiplied back: `z·(wh + wl) = 1` to ~1e-31 (the residual of the
+    /// double-double product), on and off the axes and at extreme magnitudes.
+    #[test]
+    fn recip_dd_is_a_double_double_reciprocal() {
+        let vals = [
+            -3.5,
+            -1.0,
+            -0.0,
+            0.0,
+            1e-90,
+            0.25,
+            2.0,
+            699.0,
+            1e90,
+            1.0 / 3.0,
+        ];
+        for &a in &vals {
+            for &b in &vals {
+                let z = Complex64::new(a, b);
+                if z.norm() < 1e-100 {
+                    continue;
+                }
+                let (wh, wl) = recip_dd(z);
+                // Re, Im of z·wh exactly (two-products), then + z·wl.
+                let re = two_prod(z.re, wh.re)
+                    .sub(two_prod(z.im, wh.im))
+                    .add(Dd::new((z * wl).re));
+                let im = two_prod(z.re, wh.im)
+                    .add(two_prod(z.im, wh.re))
+                    .add(Dd::new((z * wl).im));
+                let er = re.sub(Dd::new(1.0));
+                assert!(
+                    (er.hi + er.lo).abs() < 1e-30 && (im.hi + im.lo).abs() < 1e-30,
+                    "z = {z}: {re:?} {im:?}"
+                );
+            }
+        }
+    }
 
     /// `inv_sqrt_neg` is `1/csqrt(−w)` to rounding, on every side of the cut and for signed
     /// zeros, so the shared square root changes no branch of the second Debye term.
