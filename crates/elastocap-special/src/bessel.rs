@@ -13,7 +13,7 @@
 //! | `l ≥ 2`, `|w| ≤ 3(l+3/2)` and `Σ|terms| ≤ 8·|Σ terms|` | the series with 33 terms | first omitted term `< 3^{33}/33! < 6e-22` of `Σ|terms|`; cancellation checked at run time (≤ 8) |
 //! | `l ≤ 1` otherwise | closed forms `sin z/z`, `(sin z/z − cos z)/z` | `|z| > 1.2`, so no cancellation beyond a factor ~3 |
 //! | `(l+1)² ≤ 2|z|`, or `l+1 ≤ |z|/2`, `l ≤ 64` and `l²|Im z| ≤ 2|z|²` | forward recurrence from `j_0`, `j_1`, dividing by `z` as `z̄·(s_h + s_l)` with `1/|z|² = s_h + s_l` in double-double (each step rounds only its own product, as a division would; no rounded `1/z` perturbs `z`) | the two Hankel solutions grow at rates differing by `e^{l²|Im z|/|z|²}` ≤ e² (the error gain); errors are relative to the envelope |
-//! | Debye screen `|p|³/ν ≤ 0.012`, `|p|/ν ≤ 0.02`, `p = ν/√(ν²−z²)` | Debye's expansion (crate-private module `debye`): `j_l = e^{−E}S₊/(2√(zR)) + [Im E > 0] e^{E}S₋/(2√(−zR))`, `E = ν ln((ν+R)/z) − R` in double-double, `S± = Σ (±1)^k U_k(p)/ν^k` summed until a term is `< 2^{-56}` (≤ 24 terms) | truncation: the first neglected term (`< 1.4e-17`); exponent: absolute error ~1e-19·|E| (an ordinary double `E` would cost 1e-13 at `|E| ~ 10³`); the Stokes-switched term is `< 1e-17` where it is switched; measured ≤ 4.3e-15 |
+//! | Debye screen `|p|³/ν ≤ 0.012`, `|p|/ν ≤ 0.02`, `p = ν/√(ν²−z²)` | Debye's expansion (crate-private module `debye`): `j_l = e^{−E}S₊/(2√(zR)) + [Im E > 0] e^{E}S₋/(2√(−zR))`, `E = ν ln((ν+R)/z) − R` in double-double, `S± = Σ (±1)^k U_k(p)/ν^k` summed until a term is `< 2^{-56}` (≤ 24 terms) | truncation: the first neglected term (`< 1.4e-17`); exponent: absolute error ≲ 1e-19·|E| + 4e-19·ν (an ordinary double `E` would cost 1e-13 at `|E| ~ 10³`); the Stokes-switched term is `< 1e-17` where it is switched; measured ≤ 4.3e-15 |
 //! | near the turning point `z ≈ ν`, `|z| ≥ 20` | Miller's algorithm started from the Debye value at the nearest order `m > l` where the screen holds (normalisation exact at `m`), backward recurrence from `M > m` where the start error has died out by `e^{−40}`; compensated (error-free) steps from `l = 1500` | rounding `√(M−l)·ε`, amplified ~5× across the turning point: measured 1.1e-14 at `j_1000(1000)`, ≤ 4e-15 for `l = 2000..10⁴` (compensated) |
 //! | otherwise (`|z| < 20` near the turning point) | continued fraction (modified Lentz) for `j_{l+1}/j_l`, then backward recurrence to `l = 0`, normalised by `j_0` or `j_1` (whichever is larger) | `j_l` is the minimal solution as `l` grows; `O(l + |z|)` with `|z| < 20` |
 //!
@@ -25,7 +25,7 @@
 //! Measured worst relative errors against the committed mpmath references (points away from
 //! zeros, relative condition number `|z j_l'/j_l| ≤ 2e3`), asserted by the crate's tests
 //! (`tests/it/bessel.rs`, bound 2e-14): series 2.7e-15, moderate orders 2.5e-15, `l ≥ 100`
-//! 1.1e-14, `|Im z| > 100` 9.6e-16, real path 8.6e-15, `l = 2000..10⁴` 3.8e-15 (bound 1e-14). Near zeros the error is
+//! 1.1e-14, `|Im z| > 100` 5.9e-16, real path 8.9e-15, `l = 2000..10⁴` 3.8e-15 (bound 1e-14). Near zeros the error is
 //! relative to the local envelope (bounded by the condition number times those figures).
 //!
 //! Cost: `O(1)` (≲ 25 series terms plus a double-double exponent) wherever the Debye screen

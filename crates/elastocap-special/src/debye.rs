@@ -26,7 +26,9 @@
 //! exact input in double-double: `ν² − z²` with error-free products, one Newton step for `R`,
 //! `ln|q| = ½ ln(|ν+R|²/|z|²)` by argument reduction of that quotient to `[1/√2, √2]` (the
 //! quotient itself is never formed) and the `atanh` series, `arg q` by reduction to
-//! `atan(j/8)` and the `atan` series; its absolute error is ~1e-19·|E|.
+//! `atan(j/8)` and the `atan` series; its absolute error is ≲ 1e-19·|E| + 4e-19·ν (the second
+//! term: the double-rounded series part of the logarithm, up to ε·0.0034, near the edges of the
+//! argument reduction), below 5e-16 for ν ≤ 1000.
 
 use crate::debye_coeffs::{ATAN_J8, HALF_PI, K_MAX, LN2, OFF, P};
 use crate::scale::{exponent, ldexp, mul_exp2_c};
