@@ -1022,10 +1022,9 @@ mod tests {
         assert_eq!((z.hi, z.lo), (0.0, 0.0));
     }
 
-    /// `recip_abs2_dd(z)` multiplied back: `|z|²·(sh + sl) = 1` to ~1e-30.
-    #[test]
-    fn recip_abs2_dd_is_a_double_double_reciprocal() {
-        let vals = [
+    /// Arguments on and off the axes, signed zeros and extreme magnitudes (z = 0 left out).
+    fn reciprocal_test_points() -> impl Iterator<Item = Complex64> {
+        const VALS: [f64; 10] = [
             -3.5,
             -1.0,
             -0.0,
@@ -1037,17 +1036,19 @@ mod tests {
             1e90,
             1.0 / 3.0,
         ];
-        for &a in &vals {
-            for &b in &vals {
-                let z = Complex64::new(a, b);
-                if z.norm() < 1e-100 {
-                    continue;
-                }
-                let (sh, sl) = recip_abs2_dd(z);
-                let n = two_prod(z.re, z.re).add(two_prod(z.im, z.im));
-                let prod = n.mul(Dd { hi: sh, lo: sl }).sub(Dd::new(1.0));
-                assert!((prod.hi + prod.lo).abs() < 1e-30, "z = {z}: {prod:?}");
-            }
+        VALS.iter()
+            .flat_map(|&a| VALS.iter().map(move |&b| Complex64::new(a, b)))
+            .filter(|z| z.norm() >= 1e-100)
+    }
+
+    /// `recip_abs2_dd(z)` multiplied back: `|z|²·(sh + sl) = 1` to ~1e-30.
+    #[test]
+    fn recip_abs2_dd_is_a_double_double_reciprocal() {
+        for z in reciprocal_test_points() {
+            let (sh, sl) = recip_abs2_dd(z);
+            let n = two_prod(z.re, z.re).add(two_prod(z.im, z.im));
+            let prod = n.mul(Dd { hi: sh, lo: sl }).sub(Dd::new(1.0));
+            assert!((prod.hi + prod.lo).abs() < 1e-30, "z = {z}: {prod:?}");
         }
     }
 
@@ -1055,38 +1056,20 @@ mod tests {
     /// double-double product), on and off the axes and at extreme magnitudes.
     #[test]
     fn recip_dd_is_a_double_double_reciprocal() {
-        let vals = [
-            -3.5,
-            -1.0,
-            -0.0,
-            0.0,
-            1e-90,
-            0.25,
-            2.0,
-            699.0,
-            1e90,
-            1.0 / 3.0,
-        ];
-        for &a in &vals {
-            for &b in &vals {
-                let z = Complex64::new(a, b);
-                if z.norm() < 1e-100 {
-                    continue;
-                }
-                let (wh, wl) = recip_dd(z);
-                // Re, Im of z·wh exactly (two-products), then + z·wl.
-                let re = two_prod(z.re, wh.re)
-                    .sub(two_prod(z.im, wh.im))
-                    .add(Dd::new((z * wl).re));
-                let im = two_prod(z.re, wh.im)
-                    .add(two_prod(z.im, wh.re))
-                    .add(Dd::new((z * wl).im));
-                let er = re.sub(Dd::new(1.0));
-                assert!(
-                    (er.hi + er.lo).abs() < 1e-30 && (im.hi + im.lo).abs() < 1e-30,
-                    "z = {z}: {re:?} {im:?}"
-                );
-            }
+        for z in reciprocal_test_points() {
+            let (wh, wl) = recip_dd(z);
+            // Re, Im of z·wh exactly (two-products), then + z·wl.
+            let re = two_prod(z.re, wh.re)
+                .sub(two_prod(z.im, wh.im))
+                .add(Dd::new((z * wl).re));
+            let im = two_prod(z.re, wh.im)
+                .add(two_prod(z.im, wh.re))
+                .add(Dd::new((z * wl).im));
+            let er = re.sub(Dd::new(1.0));
+            assert!(
+                (er.hi + er.lo).abs() < 1e-30 && (im.hi + im.lo).abs() < 1e-30,
+                "z = {z}: {re:?} {im:?}"
+            );
         }
     }
 
