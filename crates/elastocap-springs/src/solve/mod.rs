@@ -16,7 +16,11 @@
 //!   tenth of the previous τ, Levenberg–Marquardt style; Nocedal & Wright, "Cholesky with
 //!   added multiple of the identity"), so every direction is a descent direction. The
 //!   report can carry an estimate of the lowest eigenvalue of the reduced Hessian at the
-//!   solution, the stability test of the continuation.
+//!   solution, the stability test of the continuation. Optionally
+//!   ([`Newton::set_reuse_factor`]) a minimisation begins with chord steps on the factorisation
+//!   already held from a nearby point, while each cuts ‖g‖∞ at least fourfold
+//!   ([`REUSE_CONTRACTION`]); the continuation uses this, so a step along a smooth branch needs
+//!   no factorisation of its own.
 //! * [`lbfgs`] — limited-memory BFGS with a strong-Wolfe line search, for meshes too large to
 //!   factorise. Linear convergence; expect many more iterations.
 //!

@@ -441,7 +441,9 @@ impl Newton {
     /// is then searched by backtracking with the round-off-aware acceptance of the
     /// [module docs](super); if no step is accepted, the direction is recomputed with a 100×
     /// larger shift (at least 1e-4 max|H_ii|), up to three times, before stopping with
-    /// [`StopReason::LineSearchFailed`].
+    /// [`StopReason::LineSearchFailed`]. With [`Newton::set_reuse_factor`] the iterations begin
+    /// with chord steps on the factorisation already held, counted in
+    /// [`SolveReport::reused_factor_steps`] (and in `iterations`).
     ///
     /// `obj` must have the dimension and Hessian pattern the solver was built with. Errors only
     /// for invalid input (wrong length, non-finite `x`, another pattern) or when no shift up to
