@@ -41,6 +41,10 @@ pub const SCENES: &[&str] = &[
     "fig3d",
     "fig3e",
     "conventions",
+    "universality",
+    "cone-sharpening",
+    "continuum-limit",
+    "spectrum",
     "figS-mesh",
 ];
 

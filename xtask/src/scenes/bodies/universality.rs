@@ -15,6 +15,9 @@ use rayon::prelude::*;
 use serde_json::json;
 use std::time::Instant;
 
+/// The stiffer volume penalty of the comparison runs: ten times the paper's B_m.
+const B_M_STIFF: f64 = 5e5;
+
 // Universality
 
 pub(super) fn universality(ctx: &mut Ctx) -> anyhow::Result<()> {
@@ -92,23 +95,63 @@ pub(super) fn universality(ctx: &mut Ctx) -> anyhow::Result<()> {
         })
         .collect::<anyhow::Result<_>>()?;
     pb.finish_and_clear();
-    ctx.param("seconds", t0.elapsed().as_secs_f64());
-    let summary: Vec<serde_json::Value> = runs
-        .iter()
-        .map(|r| {
-            json!({
-                "body": r.body, "alpha_m": r.alpha_m, "vertices": r.vertices, "mu": r.mu,
-                "transition_lambda_m": r.transition,
-                "transition_gamma_r_abs": r.transition_gamma_r_abs,
-                "snap_through": r.snap_through,
-                "strain_before": r.strain_before, "strain_after": r.strain_after,
-                "selected": r.selected, "stopped_unconverged": r.stopped_unconverged,
-                "seconds": r.seconds,
-            })
+
+    // The same bodies with a ten times stiffer volume penalty (closer to the incompressible
+    // continuum): at the paper's B_m the cube's sharpening edges invert cells past its
+    // transition; here every relaxation converges. μ is measured again at this B_m.
+    let stiff_alphas: &[f64] = if ctx.quick { &[0.4] } else { &[0.0, 0.4] };
+    let stiff = |a: f64| Material {
+        b_m: B_M_STIFF,
+        ..Material::paper(a)
+    };
+    let mus_stiff: Vec<f64> = meshes
+        .par_iter()
+        .map(|m| -> anyhow::Result<f64> {
+            let mm = measure_moduli(m, stiff(0.0), c, MU_STRAIN, 1e-10)?;
+            if mm.runs.iter().any(|r| !r.converged) {
+                return Err(anyhow!(
+                    "a μ calibration relaxation did not converge (stiff bulk)"
+                ));
+            }
+            Ok(mm.mu_spheroid)
         })
+        .collect::<anyhow::Result<_>>()?;
+    let stiff_jobs: Vec<(usize, f64)> = (0..bodies.len())
+        .flat_map(|b| stiff_alphas.iter().map(move |&a| (b, a)))
         .collect();
-    ctx.data("summary", &summary);
+    let pb = ctx.progress(stiff_jobs.len() as u64, "sweeps, stiff bulk");
+    let stiff_runs: Vec<BodyRun> = stiff_jobs
+        .par_iter()
+        .map(|&(b, a)| {
+            let r = body_run(bodies[b], &meshes[b], mus_stiff[b], stiff(a), &opts);
+            pb.inc(1);
+            r
+        })
+        .collect::<anyhow::Result<_>>()?;
+    pb.finish_and_clear();
+    ctx.param("seconds", t0.elapsed().as_secs_f64());
+    let summarise = |runs: &[BodyRun]| -> Vec<serde_json::Value> {
+        runs.iter()
+            .map(|r| {
+                json!({
+                    "body": r.body, "alpha_m": r.alpha_m, "vertices": r.vertices, "mu": r.mu,
+                    "transition_lambda_m": r.transition,
+                    "transition_gamma_r_abs": r.transition_gamma_r_abs,
+                    "snap_through": r.snap_through,
+                    "strain_before": r.strain_before, "strain_after": r.strain_after,
+                    "selected": r.selected, "stopped_unconverged": r.stopped_unconverged,
+                    "max_inverted_cells": r.steps.iter().map(|s| s.inverted_cells).max(),
+                    "seconds": r.seconds,
+                })
+            })
+            .collect()
+    };
+    ctx.data("summary", summarise(&runs));
     ctx.data("runs", &runs);
+    ctx.data(
+        "stiff_bulk",
+        json!({"b_m": B_M_STIFF, "mu": mus_stiff, "summary": summarise(&stiff_runs), "runs": &stiff_runs}),
+    );
 
     // Pictures: strain against |γ̃_R| per body and α_m; the lowest eigenvalue; the fold against
     // α_m with the jump.
@@ -196,6 +239,18 @@ pub(super) fn universality(ctx: &mut Ctx) -> anyhow::Result<()> {
                 s.style = plot::Style::LinePoints;
                 s
             });
+    }
+    for (i, body) in bodies.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = stiff_runs
+            .iter()
+            .filter(|r| r.body == *body)
+            .filter_map(|r| r.transition_gamma_r_abs.map(|g| (r.alpha_m, g)))
+            .collect();
+        folds = folds.with(Series::dashed(
+            &format!("{body}, B_m = {B_M_STIFF:.0e}"),
+            pts,
+            color(i),
+        ));
     }
     jumps.legend = Legend::Outside;
     // Both bodies' lines span the full width at the top and bottom of the panel.
