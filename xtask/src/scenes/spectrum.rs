@@ -159,6 +159,8 @@ struct Analysis {
     moduli: elastocap_springs::measure::Moduli,
     mu_pinned: f64,
     passive_json: Vec<serde_json::Value>,
+    /// Mean of the l = 2 shape quintet at κ_m = 0, λ_m = 1.
+    l2_kappa0: f64,
     s2_0: f64,
     s2_k: f64,
     mu_eff: f64,
@@ -221,8 +223,9 @@ fn analyse(
     };
     let s2_0 = slope(p0, p0s, false)?;
     let s2_k = slope(pk, pks, false)?;
-    let mu_eff = effective_mu(need(p0.3, "l = 2")?, s2_0, RADIUS)?;
-    let kappa_eff2 = effective_kappa(2, need(pk.3, "l = 2")? - need(p0.3, "l = 2")?, s2_k, RADIUS)?;
+    let l2_kappa0 = need(p0.3, "l = 2")?;
+    let mu_eff = effective_mu(l2_kappa0, s2_0, RADIUS)?;
+    let kappa_eff2 = effective_kappa(2, need(pk.3, "l = 2")? - l2_kappa0, s2_k, RADIUS)?;
     let kappa_eff3 = match (pk.4, p0.4, slope(pk, pks, true).ok()) {
         (Some(a), Some(b), Some(s3)) => effective_kappa(3, a - b, s3, RADIUS).ok(),
         _ => None,
@@ -293,6 +296,7 @@ fn analyse(
         moduli,
         mu_pinned,
         passive_json,
+        l2_kappa0,
         s2_0,
         s2_k,
         mu_eff,
@@ -371,6 +375,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         moduli,
         mu_pinned,
         passive_json,
+        l2_kappa0,
         s2_0,
         s2_k,
         mu_eff,
@@ -493,11 +498,6 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     ctx.wrote(csv_path);
 
     // κ_eff against κ_m (seed 1): is the faceted ball's bending rigidity linear in κ_m?
-    let l2_kappa0 = passive_json
-        .iter()
-        .find(|p| p["kappa_m"] == 0.0 && p["lambda_m"] == 1.0)
-        .and_then(|p| p["l2_mean"].as_f64())
-        .ok_or_else(|| anyhow!("no passive l = 2 quintet at κ_m = 0"))?;
     let kms: &[f64] = if ctx.quick {
         &[1.25]
     } else {
@@ -577,7 +577,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         * 1.08;
     let mut chart = Chart::new(
         &format!(
-            "Hessian spectrum, {}-vertex ball{}, α_m = {ALPHA_M}",
+            "a  Hessian spectrum, {}-vertex ball{}, α_m = {ALPHA_M}",
             mesh.vertices.len(),
             if ctx.quick { ", quick" } else { "" }
         ),
@@ -629,7 +629,44 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
             RGBColor(0, 0, 0),
         ));
     }
+    // Panel b: κ_eff of the l = 2 quintet against κ_m, beside the two constant ratios.
+    let kmax = curve.iter().map(|r| r.0).fold(0.0f64, f64::max) * 1.05;
+    let ratio_line = |c: f64| vec![(0.0, 0.0), (kmax, c * kmax)];
+    let mut kchart = Chart::new(
+        "b  κ_eff of the ball (l = 2) against κ_m",
+        Axis::lin("κ_m").range(0.0, kmax),
+        Axis::lin("κ_eff").range(0.0, (lattice_kappa(1.0) * kmax).max(1e-12)),
+    );
+    kchart.legend = Legend::Outside;
+    let mut measured = Series::line(
+        "measured (l = 2 quintet)",
+        curve.iter().map(|r| (r.0, r.1)).collect(),
+        RGBColor(0, 0, 0),
+    );
+    measured.style = plot::Style::LinePoints;
+    kchart = kchart
+        .with(measured)
+        .with(Series::dashed(
+            "lattice √3κ_m/2",
+            ratio_line(lattice_kappa(1.0)),
+            plot::color(10),
+        ))
+        .with(Series::dashed(
+            "Eq. kappamtokappa κ_m/(2√3)",
+            ratio_line(paper_kappa(1.0)),
+            plot::color(9),
+        ))
+        .with(Series::dashed(
+            &format!("best proportional ({c:.3} κ_m)"),
+            ratio_line(c),
+            plot::color(7),
+        ));
     // Wider than one panel: the key outside names five thresholds.
-    plot::save_custom(ctx, "", (860, 460), &chart)?;
+    let grid = plot::Grid {
+        rows: 2,
+        cols: 1,
+        charts: &[chart, kchart],
+    };
+    plot::save_custom(ctx, "", (860, 880), &grid)?;
     Ok(())
 }

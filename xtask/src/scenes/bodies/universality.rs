@@ -251,6 +251,17 @@ pub(super) fn universality(ctx: &mut Ctx) -> anyhow::Result<()> {
             pts,
             color(i),
         ));
+        // The branch the stiffer penalty selects (it swaps between the bodies).
+        let after: Vec<(f64, f64)> = stiff_runs
+            .iter()
+            .filter(|r| r.body == *body)
+            .filter_map(|r| r.strain_after.map(|v| (r.alpha_m, v)))
+            .collect();
+        jumps = jumps.with(Series::points(
+            &format!("{body} after, B_m = {B_M_STIFF:.0e}"),
+            after,
+            color(i),
+        ));
     }
     jumps.legend = Legend::Outside;
     // Both bodies' lines span the full width at the top and bottom of the panel.
