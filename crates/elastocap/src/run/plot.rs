@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use elastocap_plot::{Axis, Chart, Legend, Series, color, save_to};
+use elastocap_plot::{Axis, Chart, Legend, PANEL_SIZE, Series, color, save_custom_to, save_to};
 
 use crate::output::num;
 
@@ -89,8 +89,8 @@ pub fn chart(title: &str, mu: f64, points: &[Point]) -> Chart {
     chart
 }
 
-/// The corner of the plot holding the fewest points (upper ones first on a tie), for the
-/// legend.
+/// The corner of the plot holding no points (upper ones first), for the legend; beside the plot
+/// ([`Legend::Outside`]) when every corner holds some, so the key never covers data.
 fn emptiest_corner(series: &[Series]) -> Legend {
     let pts: Vec<(f64, f64)> = series
         .iter()
@@ -119,8 +119,8 @@ fn emptiest_corner(series: &[Series]) -> Legend {
         (Legend::LowerLeft, count(false, false)),
     ]
     .into_iter()
-    .min_by_key(|c| c.1)
-    .map_or(Legend::UpperRight, |c| c.0)
+    .find(|c| c.1 == 0)
+    .map_or(Legend::Outside, |c| c.0)
 }
 
 /// Writes `<base>.svg` and `<base>.png` and returns their paths.
@@ -130,7 +130,13 @@ pub fn write(
     mu: f64,
     points: &[Point],
 ) -> Result<Vec<PathBuf>, elastocap_plot::Error> {
-    save_to(base, 1, 1, &[chart(title, mu, points)])
+    let c = chart(title, mu, points);
+    if c.legend == Legend::Outside {
+        // A key beside the plot gets room of its own, so the panel keeps its usual width.
+        let size = (PANEL_SIZE.0 + 260, PANEL_SIZE.1);
+        return save_custom_to(base, size, &c);
+    }
+    save_to(base, 1, 1, &[c])
 }
 
 #[cfg(test)]
@@ -166,6 +172,12 @@ mod tests {
             .map(|k| point(k as f64, Some(1.0 + 0.05 * k as f64), "prolate", true))
             .collect();
         assert_eq!(chart("t", 4.0, &pts).legend, Legend::UpperLeft);
+        // Points in all four corners: the key goes beside the plot.
+        let pts: Vec<Point> = [(0.0, 0.5), (0.0, 2.0), (9.0, 0.5), (9.0, 2.0), (4.5, 1.2)]
+            .iter()
+            .map(|&(g, l)| point(g, Some(l), "prolate", true))
+            .collect();
+        assert_eq!(chart("t", 4.0, &pts).legend, Legend::Outside);
         // A triaxial step is drawn by its extreme axes; a failed fit not at all.
         let mut t = point(5.0, None, "triaxial", true);
         t.axes = Some([0.5, 1.0, 2.0]);
