@@ -13,7 +13,8 @@
 //! is at most twice as long and, where the shape changes fast, the one expected to change it by
 //! half of [`SweepOptions::max_shape_jump`] (never shorter than the finest refinement step). A
 //! jump above the threshold is refined by halving; one that persists at the finest step, at
-//! least 0.6 of the jump over twice that step, is a fold.
+//! least 0.6 of the jump over twice that step or more than ten times the threshold, is a fold.
+//! The lowest eigenvalue is estimated at the grid points only, the states the steps record.
 
 use crate::Error;
 use crate::Objective;
@@ -183,8 +184,8 @@ pub struct StepRecord {
     pub gamma_stress: f64,
     /// The shape jumped (by more than `max_shape_jump` in λ) within the smallest sub-step, by
     /// at least 0.6 of the jump over twice that step (a fold's jump does not shrink with the
-    /// step; a fast continuous change does): a snap-through between the previous grid point and
-    /// this one.
+    /// step; a fast continuous change does) or by more than ten times `max_shape_jump`: a
+    /// snap-through between the previous grid point and this one.
     pub snap_through: bool,
     /// The sub-step the sweep carries into the next grid step (what a resumed sweep needs in
     /// [`SweepStart::sub_step`]).
@@ -232,6 +233,13 @@ fn shape_change(a: &[f64; 3], b: &[f64; 3]) -> f64 {
 /// Most chord steps per relaxation with the factorisation of the last accepted state
 /// ([`Newton::set_reuse_factor`]).
 const REUSE_STEPS: usize = 8;
+
+/// A shape jump larger than this multiple of [`SweepOptions::max_shape_jump`] at the finest
+/// refinement step is a fold without the confirming relaxation at half that step: a continuous
+/// change, paced by the step control at half the threshold per sub-step, would have had to
+/// speed up twentyfold within one sub-step. That relaxation would cross the snap a second time
+/// (on the paper's ball each crossing takes 100–120 Newton iterations).
+const FOLD_JUMP: f64 = 10.0;
 
 /// Largest predicted vertex move, in mean edge lengths, that the tangent predictor may make.
 const PREDICTOR_CAP: f64 = 0.1;
@@ -469,8 +477,9 @@ pub fn sweep_with<E: From<Error>>(
                 jump_size > opts.max_shape_jump && settled_rate.is_none_or(|r| rate > 3.0 * r);
             let half = h.abs() / 2.0;
             // A jump is judged against the jump over twice the step: without one (the step
-            // control brought the step this low), it is halved once more, below the floor.
-            let floor = if refined_jump.is_some() {
+            // control brought the step this low), it is halved once more, below the floor,
+            // unless it is far too large for a continuous change ([`FOLD_JUMP`]).
+            let floor = if refined_jump.is_some() || jump_size > FOLD_JUMP * opts.max_shape_jump {
                 jump_floor
             } else {
                 jump_floor / 2.0
@@ -502,9 +511,10 @@ pub fn sweep_with<E: From<Error>>(
             x.copy_from_slice(&trial);
             lam = next;
             shape = s_new;
-            // Factorise the Hessian at the accepted state: its lowest eigenvalue and, when it
-            // is positive definite, the tangent of the branch for the next predictor.
-            let shift = if want_eig {
+            // Factorise the Hessian at the accepted state: when it is positive definite, the
+            // tangent of the branch for the next predictor, and at a grid point (the state the
+            // step records) its lowest eigenvalue.
+            let shift = if want_eig && lam == target {
                 report.lowest_eigenvalue = newton.lowest_eigenvalue_at(model, x)?;
                 newton.factor_shift()
             } else {

@@ -82,9 +82,12 @@
 mod common;
 mod lbfgs;
 mod newton;
+mod ordering;
 #[cfg(test)]
 mod test_objectives;
 
 pub use common::{SolveReport, StopReason};
 pub use lbfgs::{LbfgsOptions, lbfgs};
-pub use newton::{Newton, NewtonOptions, REUSE_CONTRACTION};
+pub use newton::{
+    FactorOrdering, NESTED_DISSECTION_MIN_DOFS, Newton, NewtonOptions, REUSE_CONTRACTION,
+};

@@ -11,6 +11,7 @@ use std::time::Instant;
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
     factorize_symbolic_cholesky,
@@ -66,6 +67,40 @@ pub struct NewtonOptions {
     /// memory the system reports available (`MemAvailable` of `/proc/meminfo` on Linux; no
     /// limit where it cannot be read).
     pub max_factor_bytes: Option<u64>,
+    /// Fill-reducing ordering of the sparse Cholesky factorisation (default
+    /// [`FactorOrdering::Auto`]). It changes the cost of each factorisation, not its result
+    /// beyond round-off.
+    pub ordering: FactorOrdering,
+}
+
+/// Fill-reducing ordering of [`Newton`]'s sparse Cholesky factorisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FactorOrdering {
+    /// Nested dissection from [`NESTED_DISSECTION_MIN_DOFS`] free unknowns up, approximate
+    /// minimum degree below (the faster of the two at each size measured).
+    #[default]
+    Auto,
+    /// faer's approximate minimum degree (AMD).
+    MinimumDegree,
+    /// Nested dissection by recursive level-structure bisection of the Hessian's graph.
+    NestedDissection,
+}
+
+/// Free unknowns from which [`FactorOrdering::Auto`] orders by nested dissection. On balls at
+/// the paper's parameters (`probe_timing`, one Newton relaxation from rest, 2 cores): at 4,500
+/// unknowns AMD was faster (0.73 s against 0.88 s), at 7,500 the two were even (1.28 s, 1.32 s),
+/// at 22,000 nested dissection took 13.0 s against AMD's 20.0–23.6 s (factor 8 % smaller).
+pub const NESTED_DISSECTION_MIN_DOFS: usize = 10_000;
+
+impl FactorOrdering {
+    /// Whether an order-`n` matrix is ordered by nested dissection.
+    fn nested(self, n: usize) -> bool {
+        match self {
+            FactorOrdering::Auto => n >= NESTED_DISSECTION_MIN_DOFS,
+            FactorOrdering::MinimumDegree => false,
+            FactorOrdering::NestedDissection => true,
+        }
+    }
 }
 
 impl Default for NewtonOptions {
@@ -76,6 +111,7 @@ impl Default for NewtonOptions {
             fixed: Vec::new(),
             lowest_eigenvalue: true,
             max_factor_bytes: None,
+            ordering: FactorOrdering::Auto,
         }
     }
 }
@@ -176,15 +212,37 @@ fn available_memory() -> Option<u64> {
 }
 
 impl Factor {
-    fn new(p: &SparsePattern, max_bytes: Option<u64>) -> Result<Self, Error> {
+    fn new(
+        p: &SparsePattern,
+        max_bytes: Option<u64>,
+        ordering: FactorOrdering,
+    ) -> Result<Self, Error> {
         let la = |what: String| Error::LinearAlgebra { what };
         // The reduced pattern is a valid sorted lower-triangle CSC matrix by construction, so
         // `new_checked` cannot panic.
         let sym_ref = SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx);
+        let (fwd, inv);
+        let ord = if ordering.nested(p.n) {
+            fwd = super::ordering::nested_dissection(p);
+            let mut inv_ = vec![usize::MAX; p.n];
+            for (k, &i) in fwd.iter().enumerate() {
+                if let Some(slot) = inv_.get_mut(i) {
+                    *slot = k;
+                }
+            }
+            // A permutation by construction; checked so that `new_checked` cannot panic.
+            if fwd.len() != p.n || inv_.contains(&usize::MAX) {
+                return Err(la("nested dissection did not return a permutation".into()));
+            }
+            inv = inv_;
+            SymmetricOrdering::Custom(PermRef::new_checked(&fwd, &inv, p.n))
+        } else {
+            SymmetricOrdering::Amd
+        };
         let symbolic = factorize_symbolic_cholesky(
             sym_ref,
             Side::Lower,
-            SymmetricOrdering::Amd,
+            ord,
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| la(format!("symbolic Cholesky analysis: {e:?}")))?;
@@ -373,7 +431,11 @@ impl Newton {
         let reduced = Reduced::new(pattern, &free);
         let n = free.len();
         let factor = if n > 0 {
-            Some(Factor::new(&reduced.pattern, opts.max_factor_bytes)?)
+            Some(Factor::new(
+                &reduced.pattern,
+                opts.max_factor_bytes,
+                opts.ordering,
+            )?)
         } else {
             None
         };
@@ -1594,5 +1656,49 @@ mod tests {
         assert!(rep2.converged, "{rep2:?}");
         assert_eq!(rep2.factorizations, rep2.iterations + 1);
         assert!(rep2.iterations <= rep.iterations);
+    }
+
+    #[test]
+    fn nested_dissection_factors_a_3d_grid_with_less_fill_and_the_same_minimum() {
+        let nnz = |o: FactorOrdering, obj: &Grid| {
+            Newton::new(
+                obj,
+                NewtonOptions {
+                    ordering: o,
+                    ..Default::default()
+                },
+            )
+            .unwrap()
+            .factor_nnz()
+        };
+        // 24³ unknowns: nested dissection's separators beat minimum degree's fill.
+        let big = Grid::new([24, 24, 24], 1.0);
+        let (amd, nd) = (
+            nnz(FactorOrdering::MinimumDegree, &big),
+            nnz(FactorOrdering::NestedDissection, &big),
+        );
+        eprintln!("24³ grid: factor nnz AMD {amd}, nested dissection {nd}");
+        assert!(nd < amd, "AMD {amd}, ND {nd}");
+        assert_eq!(nnz(FactorOrdering::Auto, &big), nd);
+        // The ordering changes the cost, not the minimum.
+        let obj = Grid::new([9, 8, 7], 1.3);
+        let solve = |o| {
+            let mut newton = Newton::new(
+                &obj,
+                NewtonOptions {
+                    ordering: o,
+                    ..opts(1e-12)
+                },
+            )
+            .unwrap();
+            let mut x = vec![0.0; obj.dim()];
+            let rep = newton.minimize(&obj, &mut x).unwrap();
+            assert!(rep.converged, "{o:?}: {rep:?}");
+            x
+        };
+        let a = solve(FactorOrdering::MinimumDegree);
+        let b = solve(FactorOrdering::NestedDissection);
+        assert!(max_diff(&a, &b) <= 1e-12, "{}", max_diff(&a, &b));
+        assert!(a.iter().any(|v| v.abs() > 1e-3));
     }
 }
