@@ -455,7 +455,7 @@ fn large(
         let nnz = newton.factor_nnz();
         (
             format!(
-                "symbolic Cholesky (AMD) {:.2} s, factor {nnz} entries ({:.0} MiB of values; \
+                "symbolic Cholesky (ordering Auto: nested dissection at this size) {:.2} s, factor {nnz} entries ({:.0} MiB of values; \
                  the fit predicted {nnz_predicted:.3e})",
                 t.elapsed().as_secs_f64(),
                 mib(8.0 * nnz as f64),

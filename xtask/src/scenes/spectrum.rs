@@ -6,7 +6,8 @@
 //! Also measured here, from the passive ball's own spectrum (λ_m = 1 and 1 − δ, with and
 //! without κ_m): the effective bending modulus κ and the shear modulus μ that the l = 2
 //! eigenvalue implies, against the lattice κ = √3κ_m/2, Eq. kappamtokappa's κ_m/(2√3) and the
-//! μ of the pinned-boundary calibration (`measure_moduli`).
+//! μ of the pinned-boundary calibration (`measure_moduli`) and of the sliding one
+//! (`measure_mu_sliding`).
 
 use super::Scene;
 use crate::ctx::Ctx;
@@ -14,7 +15,7 @@ use crate::plot::{self, Axis, Chart, Legend, Series, color};
 use anyhow::{Context, anyhow};
 use elastocap_mesh::{Solid, TetMesh, ball, edge_for_vertices};
 use elastocap_springs::continuum::{lattice_kappa, model_surface_stress, paper_kappa};
-use elastocap_springs::measure::measure_moduli;
+use elastocap_springs::measure::{measure_moduli, measure_mu_sliding};
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::spectrum::{
     Spectrum, SpectrumOptions, SpectrumStep, StateSpectrum, effective_kappa, effective_mu,
@@ -158,6 +159,7 @@ fn sweep_options(step: f64) -> SweepOptions {
 struct Analysis {
     moduli: elastocap_springs::measure::Moduli,
     mu_pinned: f64,
+    sliding: elastocap_springs::measure::SlidingMu,
     passive_json: Vec<serde_json::Value>,
     /// Mean of the l = 2 shape quintet at κ_m = 0, λ_m = 1.
     l2_kappa0: f64,
@@ -184,6 +186,8 @@ fn analyse(
     // μ of the pinned-boundary calibration.
     let moduli = measure_moduli(mesh, material, conventions(), 0.01, 1e-8)?;
     let mu_pinned = moduli.mu_spheroid;
+    // μ with the boundary sliding on the stretched surface (the continuum sphere's free shear).
+    let sliding = measure_mu_sliding(mesh, material, conventions(), 0.01, 1e-8)?;
 
     // The passive ball's spectrum: κ_eff and μ_eff.
     let kappa_m = material.kappa_m;
@@ -282,6 +286,7 @@ fn analyse(
         ("μ pinned, κ = √3κ_m/2", mu_pinned, kappa_lattice),
         ("μ pinned, κ_eff", mu_pinned, kappa_eff2.max(0.0)),
         ("μ_eff, κ_eff", mu_eff, kappa_eff2.max(0.0)),
+        ("μ sliding, κ_eff", sliding.mu, kappa_eff2.max(0.0)),
     ]
     .into_iter()
     .map(|(name, mu, k)| -> anyhow::Result<(String, f64, f64)> {
@@ -295,6 +300,7 @@ fn analyse(
     Ok(Analysis {
         moduli,
         mu_pinned,
+        sliding,
         passive_json,
         l2_kappa0,
         s2_0,
@@ -374,6 +380,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     let Analysis {
         moduli,
         mu_pinned,
+        sliding,
         passive_json,
         l2_kappa0,
         s2_0,
@@ -534,6 +541,8 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         "moduli",
         json!({
             "mu_pinned": mu_pinned, "mu_shear_pinned": moduli.mu_shear, "bulk": moduli.bulk,
+            "mu_sliding": sliding.mu, "mu_sliding_max_slack_edges": sliding.max_slack,
+            "mu_sliding_converged": sliding.runs.iter().all(|r| r.converged),
             "mu_eff_l2": mu_eff, "kappa_eff_l2": kappa_eff2, "kappa_eff_l3": kappa_eff3,
             "kappa_lattice": kappa_lattice, "kappa_paper": kappa_paper,
             "slope_l2_kappa0": s2_0, "slope_l2_kappa": s2_k,

@@ -4,6 +4,7 @@
 //! | quantity | function | paper's estimate |
 //! |---|---|---|
 //! | μ, B (small homogeneous strains, interior relaxed) | [`measure_moduli`], [`measure_moduli_over_seeds`] | Eq. DimensionalAnalysis: μ ~ k_m/a³, B ~ B_m a³ |
+//! | μ with the boundary sliding on the stretched surface | [`measure_mu_sliding`] | — |
 //! | surface stress γ(λ_m), area modulus | [`surface_stress`] | Eq. lambdamtogamma ([`crate::continuum::paper_gamma`]) |
 //! | κ, κ_G (surface network on cylinders and spheres) | [`measure_bending`], [`SurfacePatch`] | Eq. kappamtokappa ([`crate::continuum::paper_kappa`]) |
 //! | the rest mesh's faceting under the flat reference | [`rest_faceting`] | — |
@@ -16,6 +17,7 @@
 mod bending;
 mod moduli;
 mod nonlinear;
+mod sliding;
 mod surface;
 
 pub use bending::{
@@ -26,6 +28,7 @@ pub use moduli::{
     measure_moduli_over_seeds,
 };
 pub use nonlinear::{Nonlinearity, StretchPoint, measure_nonlinearity, network_alpha};
+pub use sliding::{SlidingMu, measure_mu_sliding};
 pub use surface::{SurfaceStress, surface_stress};
 
 use crate::Error;

@@ -195,8 +195,9 @@ fn factor_par(n: usize) -> Par {
     Par::Seq
 }
 
-/// The sparse factorisation machinery: faer's symbolic Cholesky (fill-reducing AMD ordering and
-/// elimination tree, computed once) plus the numeric factor and workspace it fills.
+/// The sparse factorisation machinery: faer's symbolic Cholesky (fill-reducing ordering, AMD
+/// or nested dissection, and elimination tree, computed once) plus the numeric factor and
+/// workspace it fills.
 struct Factor {
     symbolic: SymbolicCholesky<usize>,
     l_values: Vec<f64>,
@@ -327,7 +328,8 @@ struct ShiftScale {
 /// A sparse Newton minimiser bound to one Hessian pattern and one set of fixed dofs.
 ///
 /// [`Newton::new`] drops the fixed dofs' rows and columns from the objective's Hessian pattern
-/// and runs faer's symbolic Cholesky analysis (AMD fill-reducing ordering, elimination tree,
+/// and runs faer's symbolic Cholesky analysis (fill-reducing ordering by
+/// [`NewtonOptions::ordering`], elimination tree,
 /// simplicial or supernodal structure) once; [`Newton::minimize`] reuses it for every numeric
 /// factorisation, across calls — warm-started minimisations along a continuation cost only
 /// numeric work.
