@@ -312,7 +312,7 @@ fn scaling(opts: &BenchOpts, rows: &mut Vec<Row>) -> anyhow::Result<Vec<Scale>> 
                  {iterations} Newton iterations, {substeps} relaxations, {converged}/{} steps \
                  converged; lowest-eigenvalue estimate on (sweep default); Cholesky factor \
                  {factor_nnz} entries; peak RSS {} MiB (VmHWM{}, {} MiB before); at λ_m = 0.55 \
-                 {lam_note}; load average {}",
+                 {lam_note}; load average {}{}",
                 if a_nom == 0.2 {
                     " (the paper's mesh: 661-vertex target)"
                 } else {
@@ -328,6 +328,16 @@ fn scaling(opts: &BenchOpts, rows: &mut Vec<Row>) -> anyhow::Result<Vec<Scale>> 
                 },
                 rss0 / 1024,
                 load(),
+                if a_nom == 0.1 {
+                    // The target's "≈ 12k dof" undercounts this mesh (22.6k dofs); the whole
+                    // sweep at this spacing, through the snap, is another matter (docs/springs.md).
+                    format!(
+                        "; target: the segment at a = 0.1 under 60 s on 2 cores: {}",
+                        if total < 60.0 { "met" } else { "not met" }
+                    )
+                } else {
+                    String::new()
+                },
             ),
         ));
         if let Some(f) = end {
