@@ -1,5 +1,5 @@
 //! Regression checks of the spring-mesh model (`springs.*`): the paper's estimate of κ̃_R, the
-//! measured μ of the meshed ball, the κ̃_R fitted to the α_m = 0.4 sweep by the critical
+//! measured μ of the meshed ball (boundary pinned and sliding), the κ̃_R fitted to the α_m = 0.4 sweep by the critical
 //! point (Methods, "Numerical Methods"), the l = 2 threshold of the ball's spectrum against
 //! Eq. DispersionSphere, and the moduli measured on the paper's mesh
 //! (`elastocap_springs::measure`): B, γ(λ_m = 0.45), κ, κ_G and α̃ at α_m = 0.4.
@@ -10,8 +10,8 @@ use elastocap_springs::continuum::model_surface_stress;
 use elastocap_springs::continuum::{dimensional_mu, paper_gamma, paper_kappa};
 use elastocap_springs::kappa_fit::kappa_r_from_fold;
 use elastocap_springs::measure::{
-    BendingOptions, SurfacePatch, measure_bending, measure_moduli, measure_nonlinearity,
-    surface_stress,
+    BendingOptions, SurfacePatch, measure_bending, measure_moduli, measure_mu_sliding,
+    measure_nonlinearity, surface_stress,
 };
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::spectrum::{
@@ -252,6 +252,22 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
                 return Err("a calibration relaxation did not converge".into());
             }
             Ok(m.mu_spheroid)
+        }),
+        ("springs.mu_sliding", || {
+            // The same stretch with the boundary sliding on the stretched spheroid, to 1e-8: the
+            // penalty (10⁴ max|H_ii|) puts the gradient's round-off near 1e-9.
+            let m = measure_mu_sliding(
+                &paper_ball()?,
+                Material::paper(0.0),
+                conventions(),
+                0.01,
+                1e-8,
+            )
+            .map_err(|e| e.to_string())?;
+            if m.runs.iter().any(|r| !r.converged) {
+                return Err("a sliding calibration relaxation did not converge".into());
+            }
+            Ok(m.mu)
         }),
         ("springs.l2_threshold_gamma_r", || {
             l2_threshold().map(|t| t.measured)

@@ -135,7 +135,9 @@ impl Objective for Sliding<'_> {
 
 /// μ from the spheroidal stretch diag(λ, λ^{-1/2}, λ^{-1/2}), λ = 1 + `strain` and its inverse,
 /// with the boundary sliding on the stretched surface and the whole mesh relaxed to
-/// `gradient_tol`; the passive model (κ_m = 0, λ_m = 1), as [`super::measure_moduli`].
+/// `gradient_tol`; the passive model (κ_m = 0, λ_m = 1), as [`super::measure_moduli`]. The
+/// penalty's stiffness puts the gradient's round-off near 10⁻⁹ on the paper's mesh, so ask for
+/// 10⁻⁸ or more (a tighter tolerance ends unconverged, reported in [`Modulus::converged`]).
 ///
 /// Errors: `strain` outside (0, 0.2), an invalid material or mesh, a failed factorisation.
 pub fn measure_mu_sliding(
