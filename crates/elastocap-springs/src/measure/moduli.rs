@@ -61,13 +61,7 @@ pub fn measure_moduli(
     strain: f64,
     gradient_tol: f64,
 ) -> Result<Moduli, Error> {
-    if !(strain > 0.0 && strain < 0.2) {
-        return Err(Error::InvalidParameter {
-            name: "strain",
-            value: strain,
-            allowed: "0 < strain < 0.2 (small deformations)",
-        });
-    }
+    check_small_strain(strain)?;
     let mut probe = AffineProbe::new(mesh, material, conventions, gradient_tol)?;
     let volume = probe.volume;
     let mut run = |f: [[f64; 3]; 3]| probe.deform(f);
@@ -123,6 +117,19 @@ pub fn measure_moduli(
         bulk,
         runs,
     })
+}
+
+/// The strain amplitude of a small-deformation calibration: 0 < `strain` < 0.2.
+pub(super) fn check_small_strain(strain: f64) -> Result<(), Error> {
+    if strain > 0.0 && strain < 0.2 {
+        Ok(())
+    } else {
+        Err(Error::InvalidParameter {
+            name: "strain",
+            value: strain,
+            allowed: "0 < strain < 0.2 (small deformations)",
+        })
+    }
 }
 
 /// μ and B over several meshes of the same body (e.g. mesh seeds): each measured by

@@ -147,13 +147,7 @@ pub fn measure_mu_sliding(
     strain: f64,
     gradient_tol: f64,
 ) -> Result<SlidingMu, Error> {
-    if !(strain > 0.0 && strain < 0.2) {
-        return Err(Error::InvalidParameter {
-            name: "strain",
-            value: strain,
-            allowed: "0 < strain < 0.2 (small deformations)",
-        });
-    }
+    super::moduli::check_small_strain(strain)?;
     let passive = Material {
         kappa_m: 0.0,
         ..material

@@ -29,6 +29,8 @@ const CONE_SLOPE: f64 = CONE_RADIUS / (2.0 * CONE_HALF_HEIGHT);
 /// Slices with undeformed depth z below the tip up to this enter the exponent fit (the upper
 /// third of the cone, where the slices are thinnest).
 const FIT_DEPTH: f64 = 2.0;
+/// The finer edge of the full run (about three times the vertices of edge 0.2).
+const FINE_EDGE: f64 = 0.14;
 
 /// One slice of the lateral surface, by undeformed depth z below the tip.
 #[derive(Clone, Debug, Serialize)]
@@ -247,17 +249,60 @@ pub(super) fn cone_sharpening(ctx: &mut Ctx) -> anyhow::Result<()> {
     );
     let slice_width = 2.0 * edge;
     ctx.param("slice_width", slice_width);
-    // With the paper's bending and without it (the paper's cusp argument has no bending).
-    let kappas = [material.kappa_m, 0.0];
-    let pb = ctx.progress((kappas.len() * opts.grid().len()) as u64, "cone sweeps");
+    // With the paper's bending and without it (the paper's cusp argument has no bending); in
+    // the full run also at a finer edge with the continuum moduli held (k_m ∝ a³, B_m ∝ a⁻³,
+    // κ_m fixed, as in the continuum-limit study), to see whether the thin end thins further.
+    let mut runs: Vec<(f64, Material, bool)> = vec![
+        (edge, material, false),
+        (
+            edge,
+            Material {
+                kappa_m: 0.0,
+                ..material
+            },
+            false,
+        ),
+    ];
+    if !ctx.quick {
+        let r = (FINE_EDGE / edge).powi(3);
+        runs.push((
+            FINE_EDGE,
+            Material {
+                k_m: material.k_m * r,
+                b_m: material.b_m / r,
+                ..material
+            },
+            true,
+        ));
+    }
+    let pb = ctx.progress((runs.len() * opts.grid().len()) as u64, "cone sweeps");
     let mut all = Vec::new();
     let mut charts = Vec::new();
-    for (row, &kappa_m) in kappas.iter().enumerate() {
-        let m = Material {
-            kappa_m,
-            ..material
+    let letters = [["a", "b", "c"], ["d", "e", "f"], ["g", "h", "i"]];
+    for (row, &(e, m, fine)) in runs.iter().enumerate() {
+        let (fine_mesh, fine_parts);
+        let (mesh_r, parts_r, mu_r) = if fine {
+            fine_mesh = mesh_solid(&solid, e, SEED)?;
+            fine_parts = cone_parts(&fine_mesh)?;
+            let mm = measure_moduli(&fine_mesh, m, c, MU_STRAIN, 1e-10)?;
+            if mm.runs.iter().any(|r| !r.converged) {
+                return Err(anyhow!(
+                    "a μ calibration relaxation did not converge (edge {e})"
+                ));
+            }
+            (&fine_mesh, &fine_parts, mm.mu_spheroid)
+        } else {
+            (&mesh, &parts, mu)
         };
-        let (profiles, all_converged) = cone_sweep(&mesh, &parts, m, mu, &opts, slice_width, &pb)?;
+        let mut o = opts.clone();
+        if fine {
+            o.newton.fixed = parts_r
+                .base
+                .iter()
+                .flat_map(|&v| [3 * v, 3 * v + 1, 3 * v + 2])
+                .collect();
+        }
+        let (profiles, all_converged) = cone_sweep(mesh_r, parts_r, m, mu_r, &o, 2.0 * e, &pb)?;
         let summary: Vec<serde_json::Value> = profiles
             .iter()
             .map(|p| {
@@ -268,19 +313,24 @@ pub(super) fn cone_sharpening(ctx: &mut Ctx) -> anyhow::Result<()> {
                        "model_window_exponent": p.model_window_exponent, "window": p.window})
             })
             .collect();
-        all.push(json!({"kappa_m": kappa_m, "all_converged": all_converged,
-                        "summary": summary, "profiles": profiles}));
-        let letters = if row == 0 {
-            ["a", "b", "c"]
+        all.push(
+            json!({"kappa_m": m.kappa_m, "edge": e, "k_m": m.k_m, "b_m": m.b_m,
+                        "vertices": mesh_r.vertices.len(), "pinned_base_vertices": parts_r.base.len(),
+                        "mu_measured": mu_r,
+                        "slice_width": 2.0 * e, "all_converged": all_converged,
+                        "summary": summary, "profiles": profiles}),
+        );
+        let title = if fine {
+            format!("κ_m = {}, a = {e}", m.kappa_m)
         } else {
-            ["d", "e", "f"]
+            format!("κ_m = {}", m.kappa_m)
         };
-        charts.extend(cone_charts(&profiles, kappa_m, letters));
+        charts.extend(cone_charts(&profiles, &title, !fine, letters[row]));
     }
     pb.finish_and_clear();
     ctx.param("seconds", t0.elapsed().as_secs_f64());
     ctx.data("runs", &all);
-    plot::save(ctx, "", 2, 3, &charts)?;
+    plot::save(ctx, "", runs.len(), 3, &charts)?;
     Ok(())
 }
 
@@ -320,23 +370,26 @@ fn cone_sweep(
 }
 
 /// The three panels of one sweep: profile, stretch per slice, Z against R.
-fn cone_charts(profiles: &[Profile], kappa_m: f64, letters: [&str; 3]) -> Vec<Chart> {
+/// `note`: say in the profile's title that the lines are the slice model (the panels below
+/// the first rows repeat the layout, and a longer title would not fit).
+fn cone_charts(profiles: &[Profile], title: &str, note: bool, letters: [&str; 3]) -> Vec<Chart> {
     // a: profile (R, −Z); b: stretch against z; c: ln Z against ln R.
     let mut prof = Chart::new(
         &format!(
-            "{}  κ_m = {kappa_m}: profile (lines: slice model)",
-            letters[0]
+            "{}  {title}: profile{}",
+            letters[0],
+            if note { " (lines: slice model)" } else { "" }
         ),
         Axis::lin("distance from the axis R"),
         Axis::lin("depth below the tip −Z"),
     );
     let mut stretch = Chart::new(
-        &format!("{}  κ_m = {kappa_m}: stretch per slice", letters[1]),
+        &format!("{}  {title}: stretch per slice", letters[1]),
         Axis::log("undeformed depth below the tip z"),
         Axis::log("stretch dZ/dz"),
     );
     let mut cusp = Chart::new(
-        &format!("{}  κ_m = {kappa_m}: Z against R (Eq. cusp)", letters[2]),
+        &format!("{}  {title}: Z against R (Eq. cusp)", letters[2]),
         Axis::log("deformed radius R"),
         Axis::log("depth below the tip Z"),
     );
