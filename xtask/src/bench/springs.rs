@@ -23,6 +23,10 @@
 //!   skipped (and the row says so) when its predicted time would take the L-BFGS runs past
 //!   their budget.
 //! * λ at λ_m = 0.55 against the mesh edge a, the finest mesh as reference.
+//! * The factorisation's fill-reducing ordering (`NewtonOptions::ordering`): one relaxation
+//!   of the ball from rest (λ_m = 1, ‖g‖∞ ≤ 1e-8) with AMD and with nested dissection, on the
+//!   paper's mesh, a = 0.15 and a = 0.1 (--quick: the paper's mesh), side by side: time, factor
+//!   entries, and which one `FactorOrdering::Auto` picks.
 //! * With `--python`, scripts/springs_scipy_newton.py (the same energy written in NumPy/SciPy:
 //!   analytic sparse Hessian, `splu` on H + τI, Armijo) on the same mesh and segment at
 //!   ‖g‖∞ ≤ 1e-6, side by side with ours in one run; both final states fitted by the same
@@ -36,7 +40,7 @@ use super::{BenchOpts, Row};
 use crate::plot::{self, Axis, Chart, Series};
 use elastocap_mesh::{Solid, TetMesh, ball, edge_for_vertices};
 use elastocap_springs::fit::{EllipsoidFit, ShapeClass, fit_ellipsoid};
-use elastocap_springs::solve::{LbfgsOptions, NewtonOptions, lbfgs};
+use elastocap_springs::solve::{FactorOrdering, LbfgsOptions, NewtonOptions, lbfgs};
 use elastocap_springs::sweep::{StepRecord, SweepOptions, boundary_points, sweep};
 use elastocap_springs::{Conventions, Material, Model, Objective, SpringConstant};
 use std::path::PathBuf;
@@ -215,6 +219,7 @@ pub(super) fn run(opts: &BenchOpts) -> anyhow::Result<Vec<Row>> {
     let mut rows = Vec::new();
     let scaling = scaling(opts, &mut rows)?;
     plot_scaling(&scaling)?;
+    orderings(opts, &mut rows)?;
     full_sweep(opts, &mut rows)?;
     tolerance(opts, &mut rows)?;
     if opts.python {
@@ -238,9 +243,82 @@ struct Scale {
     a: f64,
     dofs: usize,
     per_step: f64,
-    /// Stored entries of the Cholesky factor of the reduced Hessian (AMD ordering).
+    /// Stored entries of the Cholesky factor of the reduced Hessian (the default ordering).
     factor_nnz: usize,
     measured: bool,
+}
+
+/// One relaxation from rest under each fill-reducing ordering, side by side.
+fn orderings(opts: &BenchOpts, rows: &mut Vec<Row>) -> anyhow::Result<()> {
+    let sizes: &[f64] = if opts.quick {
+        &[0.2]
+    } else {
+        &[0.2, 0.15, 0.1]
+    };
+    for &a_nom in sizes {
+        eprintln!("  springs: orderings at a = {a_nom}");
+        let (a, mesh) = mesh_at(a_nom)?;
+        let m = model(&mesh)?;
+        let fixed = m.gauge_dofs(m.rest_positions())?;
+        let free = 3 * mesh.vertices.len() - fixed.len();
+        let mut energies = Vec::new();
+        let mut results = Vec::new();
+        for (name, ordering) in [
+            ("AMD", FactorOrdering::MinimumDegree),
+            ("nested dissection", FactorOrdering::NestedDissection),
+        ] {
+            let t = Instant::now();
+            let mut newton = elastocap_springs::solve::Newton::new(
+                &m,
+                NewtonOptions {
+                    fixed: fixed.clone(),
+                    lowest_eigenvalue: false,
+                    ordering,
+                    ..Default::default()
+                },
+            )?;
+            let symbolic = t.elapsed().as_secs_f64();
+            let mut x = m.rest_positions().to_vec();
+            let rep = newton.minimize(&m, &mut x)?;
+            let seconds = t.elapsed().as_secs_f64();
+            energies.push(rep.energy);
+            results.push((name, ordering, newton.factor_nnz(), symbolic, seconds, rep));
+        }
+        let de = (energies[0] - energies[1]).abs() / energies[0].abs().max(f64::MIN_POSITIVE);
+        let auto_nested = free >= elastocap_springs::solve::NESTED_DISSECTION_MIN_DOFS;
+        for (name, ordering, nnz, symbolic, seconds, rep) in results {
+            let picked = (ordering == FactorOrdering::NestedDissection) == auto_nested;
+            rows.push(row(
+                &format!("Newton relaxation from rest, ordering {name}"),
+                "dofs",
+                free as f64,
+                de,
+                "relative energy difference between the two orderings' minima",
+                seconds,
+                format!(
+                    "edge a = {a:.4}; {} vertices, {free} free unknowns; factor {nnz} entries; \
+                     symbolic analysis {symbolic:.3} s (in the time); {} iterations, {} \
+                     factorisations, final ‖g‖∞ {:.1e}, {}; {}; load average {}",
+                    mesh.vertices.len(),
+                    rep.iterations,
+                    rep.factorizations,
+                    rep.gradient_inf,
+                    if rep.converged {
+                        "converged"
+                    } else {
+                        "NOT converged"
+                    },
+                    if picked {
+                        "the default (FactorOrdering::Auto) picks this one"
+                    } else {
+                        "not the default here"
+                    },
+                    load(),
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The symbolic Cholesky factor's size for the model on `mesh` (gauge dofs fixed).
