@@ -253,6 +253,24 @@ pub fn affine_bulk_modulus(
     Ok((penalty + springs) / volume)
 }
 
+/// The passive model (κ_m = 0, λ_m = 1) of the calibrations, its rest positions, rest energy
+/// and rest volume (Σ of the cell volumes).
+pub(super) fn passive_at_rest(
+    mesh: &TetMesh,
+    material: Material,
+    conventions: Conventions,
+) -> Result<(Model, Vec<f64>, f64, f64), Error> {
+    let passive = Material {
+        kappa_m: 0.0,
+        ..material
+    };
+    let model = Model::new(mesh, passive, conventions, 1.0)?;
+    let rest = model.rest_positions().to_vec();
+    let e0 = model.energy(&rest);
+    let volume: f64 = model.cell_volumes(&rest)?.iter().sum();
+    Ok((model, rest, e0, volume))
+}
+
 /// The passive model (κ_m = 0, λ_m = 1) with its boundary pinned: homogeneous deformations F
 /// of the boundary with the interior relaxed, energies measured from the rest state. Shared by
 /// the small-strain moduli and the finite-stretch fit ([`super::measure_nonlinearity`]).
@@ -272,14 +290,7 @@ impl AffineProbe {
         conventions: Conventions,
         gradient_tol: f64,
     ) -> Result<Self, Error> {
-        let passive = Material {
-            kappa_m: 0.0,
-            ..material
-        };
-        let model = Model::new(mesh, passive, conventions, 1.0)?;
-        let rest = model.rest_positions().to_vec();
-        let e0 = model.energy(&rest);
-        let volume: f64 = model.cell_volumes(&rest)?.iter().sum();
+        let (model, rest, e0, volume) = passive_at_rest(mesh, material, conventions)?;
         let fixed: Vec<usize> = model
             .topology()
             .boundary_vertices

@@ -148,14 +148,7 @@ pub fn measure_mu_sliding(
     gradient_tol: f64,
 ) -> Result<SlidingMu, Error> {
     super::moduli::check_small_strain(strain)?;
-    let passive = Material {
-        kappa_m: 0.0,
-        ..material
-    };
-    let model = Model::new(mesh, passive, conventions, 1.0)?;
-    let rest = model.rest_positions().to_vec();
-    let e0 = model.energy(&rest);
-    let volume: f64 = model.cell_volumes(&rest)?.iter().sum();
+    let (model, rest, e0, volume) = super::moduli::passive_at_rest(mesh, material, conventions)?;
     let nv = rest.len() / 3;
     let mut centre = [0.0; 3];
     for p in rest.chunks(3) {
