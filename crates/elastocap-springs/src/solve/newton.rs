@@ -87,9 +87,11 @@ pub enum FactorOrdering {
 }
 
 /// Free unknowns from which [`FactorOrdering::Auto`] orders by nested dissection. On balls at
-/// the paper's parameters (`probe_timing`, one Newton relaxation from rest, 2 cores): at 4,500
-/// unknowns AMD was faster (0.73 s against 0.88 s), at 7,500 the two were even (1.28 s, 1.32 s),
-/// at 22,000 nested dissection took 13.0 s against AMD's 20.0–23.6 s (factor 8 % smaller).
+/// the paper's parameters (one Newton relaxation from rest, 2 cores): at 4,500 unknowns AMD was
+/// faster (0.73 s against 0.88 s), at 7,000–7,500 the two were even (1.04 s and 1.03 s in
+/// `cargo xtask bench springs`), at 22,600 nested dissection took 13.4 s against AMD's 14.5 s
+/// in the bench (factor 23.6M against 27.1M entries) and 13.0–14.6 s against 20.0–23.6 s on
+/// another mesh of that size (`probe_timing 7500`: 25.9M against 28.3M).
 pub const NESTED_DISSECTION_MIN_DOFS: usize = 10_000;
 
 impl FactorOrdering {
