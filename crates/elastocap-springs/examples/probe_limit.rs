@@ -1,14 +1,28 @@
 //! Diagnostic probe: one spacing of the continuum-limit study (the `continuum-limit` scene's
-//! runs at an edge the scene does not run by default), each seed's sweep to the first
-//! transition printed as it finishes.
-//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...]`
+//! runs at an edge the scene does not run by default), each sweep step printed as it finishes
+//! and each seed's transition when its run ends.
+//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N]`
+//!
+//! `--max-iterations` caps each relaxation's Newton iterations (the study's default is 200): on
+//! a fine mesh a relaxation that does not converge past the transition costs that many
+//! factorisations, three times per step (the step is halved twice) and for two steps, before
+//! the run stops marked.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
-use elastocap_springs::transition::{LimitOptions, continuum_limit};
+use elastocap_springs::transition::{LimitOptions, continuum_limit_with};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().collect();
-    let edge: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(0.3);
-    let seeds: Vec<u64> = args[2.min(args.len())..]
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let mut max_iterations = None;
+    if let Some(i) = args.iter().position(|a| a == "--max-iterations") {
+        let n: usize = args
+            .get(i + 1)
+            .ok_or("--max-iterations needs a number")?
+            .parse()?;
+        max_iterations = Some(n);
+        args.drain(i..=i + 1);
+    }
+    let edge: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(0.3);
+    let seeds: Vec<u64> = args[1.min(args.len())..]
         .iter()
         .map(|s| s.parse())
         .collect::<Result<_, _>>()?;
@@ -16,28 +30,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if !seeds.is_empty() {
         lo.seeds = seeds;
     }
+    if let Some(n) = max_iterations {
+        lo.sweep.newton.max_iterations = n;
+    }
     let t0 = std::time::Instant::now();
-    let limit = continuum_limit(&lo, |r| {
-        let t = &r.run;
-        println!(
-            "edge {} seed {}: {} vertices, mean edge {:.4}, μ {:.4}, transition {:?} at |γ̃_R| {:?}, \
-             {:?}, snap {}, unconverged stop {}, {} steps, {:.0} s",
-            r.edge,
-            r.seed,
-            t.vertices,
-            t.edge_mean,
-            r.mu,
-            t.transition,
-            t.transition_gamma_r_abs,
-            t.selected,
-            t.snap_through,
-            t.stopped_unconverged,
-            t.steps.len(),
-            t.seconds
-        );
-        for s in &t.steps {
+    let limit = continuum_limit_with(
+        &lo,
+        |e, seed, s| {
             println!(
-                "  λm {:.4} |γ̃_R| {:.4} strain {:+.4} eig {:?} conv {} inv {}",
+                "[{:6.0} s] edge {e} seed {seed}: λm {:.4} |γ̃_R| {:.4} strain {:+.4} eig {:?} conv {} inv {}",
+                t0.elapsed().as_secs_f64(),
                 s.lambda_m,
                 s.gamma_r_abs,
                 s.signed_strain,
@@ -45,8 +47,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 s.converged,
                 s.inverted_cells
             );
-        }
-    })?;
+        },
+        |r| {
+            let t = &r.run;
+            println!(
+                "edge {} seed {}: {} vertices, mean edge {:.4}, μ {:.4}, transition {:?} at |γ̃_R| {:?}, \
+                 {:?}, snap {}, unconverged stop {}, {} steps, {:.0} s",
+                r.edge,
+                r.seed,
+                t.vertices,
+                t.edge_mean,
+                r.mu,
+                t.transition,
+                t.transition_gamma_r_abs,
+                t.selected,
+                t.snap_through,
+                t.stopped_unconverged,
+                t.steps.len(),
+                t.seconds
+            );
+        },
+    )?;
     println!(
         "μ mean {:.4}; total {:.0} s",
         limit.mu_mean,

@@ -192,6 +192,19 @@ pub fn first_transition(
     mu: f64,
     opts: &SweepOptions,
 ) -> Result<FirstTransition, Error> {
+    first_transition_with(mesh, material, conventions, mu, opts, |_| ())
+}
+
+/// [`first_transition`] with `on_step` seeing each step as it finishes (progress of a long run,
+/// e.g. at a fine spacing on a cluster); the result is the same.
+pub fn first_transition_with(
+    mesh: &TetMesh,
+    material: Material,
+    conventions: Conventions,
+    mu: f64,
+    opts: &SweepOptions,
+    mut on_step: impl FnMut(&TransitionStep),
+) -> Result<FirstTransition, Error> {
     if !(mu > 0.0 && mu.is_finite()) {
         return Err(Error::InvalidParameter {
             name: "mu",
@@ -224,6 +237,9 @@ pub fn first_transition(
             converged: r.report.converged,
             inverted_cells: r.inverted_cells,
         });
+        if let Some(step) = steps.last() {
+            on_step(step);
+        }
         if !r.report.converged {
             failures += 1;
             if failures >= 2 {
@@ -447,6 +463,16 @@ pub fn continuum_limit(
     opts: &LimitOptions,
     on_run: impl Fn(&LimitRun) + Sync,
 ) -> Result<ContinuumLimit, Error> {
+    continuum_limit_with(opts, |_, _, _| (), on_run)
+}
+
+/// [`continuum_limit`] with `on_step(edge, seed, step)` seeing each sweep step of each run as
+/// it finishes (runs in parallel interleave); the result is the same.
+pub fn continuum_limit_with(
+    opts: &LimitOptions,
+    on_step: impl Fn(f64, u64, &TransitionStep) + Sync,
+    on_run: impl Fn(&LimitRun) + Sync,
+) -> Result<ContinuumLimit, Error> {
     if opts.edges.is_empty() || opts.seeds.is_empty() {
         return Err(Error::InvalidInput {
             what: "the continuum limit needs at least one edge and one seed".into(),
@@ -478,7 +504,9 @@ pub fn continuum_limit(
                 ),
             });
         }
-        let run = first_transition(&mesh, material, c, mm.mu_spheroid, &opts.sweep)?;
+        let run = first_transition_with(&mesh, material, c, mm.mu_spheroid, &opts.sweep, |st| {
+            on_step(edge, seed, st)
+        })?;
         let r = LimitRun {
             edge,
             seed,
@@ -563,7 +591,10 @@ mod tests {
         };
         let mu = 2.6;
         let mat = scaled_material(0.5, 0.233, 0.4);
-        let r = first_transition(&mesh, mat, c, mu, &opts).unwrap();
+        let mut seen = Vec::new();
+        let r = first_transition_with(&mesh, mat, c, mu, &opts, |s| seen.push(s.clone())).unwrap();
+        // The progress hook sees every recorded step, in order, as the result holds it.
+        assert_eq!(seen, r.steps);
         let (a, b) = r.transition.expect("a transition down to lambda_m = 0.3");
         assert!(a > b && (a - b - 0.05).abs() < 1e-9, "{a} {b}");
         let before = r.steps.iter().find(|s| s.lambda_m == a).unwrap();
