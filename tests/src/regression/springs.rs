@@ -16,7 +16,7 @@ use elastocap_springs::measure::{
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::spectrum::{
     Spectrum, SpectrumOptions, effective_kappa, modes_at, predicted_threshold_gamma,
-    sweep_with_spectrum, zero_crossing,
+    radial_stiffnesses, sweep_with_spectrum, zero_crossing,
 };
 use elastocap_springs::sweep::{SweepOptions, sweep};
 use elastocap_springs::transition::{ContinuumLimit, LimitOptions, continuum_limit};
@@ -95,13 +95,12 @@ pub struct L2Threshold {
     pub predicted: f64,
 }
 
-/// The passive l = 2 cluster mean (5 lowest l = 2 modes) of the paper's ball at λ_m, κ_m, and
-/// its surface stress.
-fn passive_l2(
+/// The paper's ball (α_m = 0.4, bending κ_m) relaxed at λ_m to ‖g‖∞ ≤ 1e-10.
+fn passive_state(
     mesh: &elastocap_mesh::TetMesh,
     kappa_m: f64,
     lambda_m: f64,
-) -> Result<(f64, f64), String> {
+) -> Result<(Model, Vec<f64>), String> {
     let e = |e: elastocap_springs::Error| e.to_string();
     let mat = Material {
         kappa_m,
@@ -124,6 +123,18 @@ fn passive_l2(
             "passive relaxation at lambda_m = {lambda_m} did not converge"
         ));
     }
+    Ok((model, x))
+}
+
+/// The passive l = 2 cluster mean (5 lowest l = 2 modes) of the paper's ball at λ_m, κ_m, and
+/// its surface stress.
+fn passive_l2(
+    mesh: &elastocap_mesh::TetMesh,
+    kappa_m: f64,
+    lambda_m: f64,
+) -> Result<(f64, f64), String> {
+    let e = |e: elastocap_springs::Error| e.to_string();
+    let (model, x) = passive_state(mesh, kappa_m, lambda_m)?;
     let opts = SpectrumOptions {
         count: 16,
         ..Default::default()
@@ -208,6 +219,59 @@ fn compute_l2_threshold() -> Result<L2Threshold, String> {
     })
 }
 
+/// The static normal stiffness K_l of the paper's ball to radial surface tractions
+/// ([`radial_stiffnesses`]) and what it implies, in the units of the pinned μ.
+#[derive(Clone, Debug)]
+pub struct StaticL2 {
+    /// γ̃_R (< 0) where K_2 of the ball with κ_m = 2.5, extrapolated linearly in γ from
+    /// λ_m = 1 (its slope between λ_m = 1 and 0.975), reaches zero.
+    pub threshold: f64,
+    /// μ = K_2/(4 · 19/20) of the ball without bending at λ_m = 1 (the elastic part of the
+    /// static l = 2 stiffness of Eq. DispersionSphere, (l − 1)(l + 2)|Γ_c(l)|μ/R).
+    pub mu: f64,
+    /// κ_eff of l = 2, 3, 4: ΔK_l R²/(l(l + 1) s_l) with ΔK_l the stiffening by κ_m = 2.5 at
+    /// λ_m = 1 and s_l = dK_l/dγ without bending ([`effective_kappa`]).
+    pub kappa_eff: [f64; 3],
+}
+
+/// Computes [`StaticL2`] once per process.
+pub fn static_l2() -> Result<StaticL2, String> {
+    static CACHE: OnceLock<Result<StaticL2, String>> = OnceLock::new();
+    CACHE
+        .get_or_init(|| {
+            let e = |e: elastocap_springs::Error| e.to_string();
+            let mesh = paper_ball()?;
+            let mu = measure_moduli(&mesh, Material::paper(0.4), conventions(), 0.01, 1e-8)
+                .map_err(e)?
+                .mu_spheroid;
+            let ls = [2u32, 3, 4];
+            let at = |kappa_m: f64, lambda_m: f64| -> Result<(f64, Vec<f64>), String> {
+                let (model, x) = passive_state(&mesh, kappa_m, lambda_m)?;
+                let k = radial_stiffnesses(&model, &x, &ls).map_err(e)?;
+                Ok((
+                    model_surface_stress(&model),
+                    k.iter().map(|r| r.mean).collect(),
+                ))
+            };
+            let (g1, k1) = at(2.5, 1.0)?;
+            let (g2, k2) = at(2.5, 0.975)?;
+            let (_, f1) = at(0.0, 1.0)?;
+            let (h2, f2) = at(0.0, 0.975)?;
+            let zero = -k1[0] / ((k1[0] - k2[0]) / (g1 - g2));
+            let mut kappa_eff = [0.0; 3];
+            for (i, &l) in ls.iter().enumerate() {
+                let s0 = (f1[i] - f2[i]) / (g1 - h2);
+                kappa_eff[i] = effective_kappa(l, k1[i] - f1[i], s0, 1.0).map_err(e)?;
+            }
+            Ok(StaticL2 {
+                threshold: zero / mu,
+                mu: f1[0] / (4.0 * 0.95),
+                kappa_eff,
+            })
+        })
+        .clone()
+}
+
 /// The continuum-limit study of the `continuum-limit` scene (`cargo xtask reproduce`) on its
 /// four coarser spacings: balls of nominal edge 0.35, 0.3, 0.25 and the paper mesh's edge,
 /// seeds 1–3, with [`LimitOptions::paper`] (k_m ∝ a³, B_m ∝ a⁻³ from the paper's values at the
@@ -274,6 +338,13 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
         }),
         ("springs.l2_threshold_gamma_r_predicted", || {
             l2_threshold().map(|t| t.predicted)
+        }),
+        ("springs.l2_threshold_gamma_r_static", || {
+            static_l2().map(|t| t.threshold)
+        }),
+        ("springs.mu_static_l2", || static_l2().map(|t| t.mu)),
+        ("springs.kappa_eff_static_l3", || {
+            static_l2().map(|t| t.kappa_eff[1])
         }),
         ("springs.bulk_measured", || {
             let m = measure_moduli(

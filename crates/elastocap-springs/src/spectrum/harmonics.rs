@@ -80,6 +80,56 @@ pub fn default_l_max(m: usize) -> u32 {
     l
 }
 
+/// The boundary vertices of a state with their surface weights and directions.
+pub(super) struct BoundaryWeights {
+    /// Boundary vertex indices.
+    pub vertices: Vec<usize>,
+    /// Weight of every vertex (a third of its adjacent surface triangles' areas; 0 inside).
+    pub w: Vec<f64>,
+    /// Sum of the boundary weights (the surface area).
+    pub total: f64,
+    /// Unit direction of each boundary vertex from the weighted surface centroid.
+    pub dirs: Vec<[f64; 3]>,
+}
+
+/// [`BoundaryWeights`] of `model`'s boundary at `x` (length and finiteness checked by the
+/// caller). Errors: a boundary vertex at the centroid ([`Error::InvalidInput`]).
+pub(super) fn boundary_weights(model: &Model, x: &[f64]) -> Result<BoundaryWeights, Error> {
+    let topo = model.topology();
+    let p = |i: usize| [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
+    let mut w = vec![0.0; model.n_vertices()];
+    for t in &topo.surface_triangles {
+        let a = norm(cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])))) / 6.0;
+        for &v in t {
+            w[v] += a;
+        }
+    }
+    let vertices = topo.boundary_vertices.clone();
+    let total: f64 = vertices.iter().map(|&v| w[v]).sum();
+    let mut c = [0.0; 3];
+    for &v in &vertices {
+        for k in 0..3 {
+            c[k] += w[v] * p(v)[k] / total;
+        }
+    }
+    let mut dirs = Vec::with_capacity(vertices.len());
+    for &v in &vertices {
+        let d = sub(p(v), c);
+        if norm(d).is_nan() || norm(d) <= 0.0 {
+            return Err(Error::InvalidInput {
+                what: format!("boundary vertex {v} sits at the surface centroid"),
+            });
+        }
+        dirs.push(unit(d));
+    }
+    Ok(BoundaryWeights {
+        vertices,
+        w,
+        total,
+        dirs,
+    })
+}
+
 pub(super) fn unit(a: [f64; 3]) -> [f64; 3] {
     let r = norm(a);
     [a[0] / r, a[1] / r, a[2] / r]
@@ -133,23 +183,12 @@ impl SurfaceBasis {
                 ),
             });
         }
-        let topo = model.topology();
-        let p = |i: usize| [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
-        let mut w = vec![0.0; model.n_vertices()];
-        for t in &topo.surface_triangles {
-            let a = norm(cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])))) / 6.0;
-            for &v in t {
-                w[v] += a;
-            }
-        }
-        let vertices = topo.boundary_vertices.clone();
-        let total: f64 = vertices.iter().map(|&v| w[v]).sum();
-        let mut c = [0.0; 3];
-        for &v in &vertices {
-            for k in 0..3 {
-                c[k] += w[v] * p(v)[k] / total;
-            }
-        }
+        let BoundaryWeights {
+            vertices,
+            w,
+            total,
+            dirs,
+        } = boundary_weights(model, x)?;
         let l_max = l_max.unwrap_or_else(|| default_l_max(vertices.len()));
         if l_max > 20 {
             return Err(Error::InvalidParameter {
@@ -157,16 +196,6 @@ impl SurfaceBasis {
                 value: f64::from(l_max),
                 allowed: "l_max <= 20",
             });
-        }
-        let mut dirs = Vec::with_capacity(vertices.len());
-        for &v in &vertices {
-            let d = sub(p(v), c);
-            if norm(d).is_nan() || norm(d) <= 0.0 {
-                return Err(Error::InvalidInput {
-                    what: format!("boundary vertex {v} sits at the surface centroid"),
-                });
-            }
-            dirs.push(unit(d));
         }
         let sqrt_w: Vec<f64> = vertices.iter().map(|&v| (w[v] / total).sqrt()).collect();
         let rows = 3 * vertices.len();

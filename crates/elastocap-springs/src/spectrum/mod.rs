@@ -68,11 +68,13 @@ use elastocap_mesh::vec3::{cross, sub};
 use nalgebra::{DMatrix, SymmetricEigen};
 
 mod harmonics;
+mod stiffness;
 mod theory;
 mod track;
 
 pub use harmonics::{Family, Harmonics, LShare, SurfaceBasis, default_l_max, ylm_and_gradient};
 use std::time::Instant;
+pub use stiffness::{RadialStiffness, radial_stiffness, radial_stiffnesses};
 pub use theory::{effective_kappa, effective_mu, predicted_threshold_gamma};
 pub use track::{Mode, SpectrumStep, StateSpectrum, modes_at, sweep_with_spectrum, zero_crossing};
 

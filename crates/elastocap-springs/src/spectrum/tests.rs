@@ -297,3 +297,126 @@ fn the_threshold_helpers_invert_each_other() {
     let dk = k(0.0, kappa) - k(0.0, 0.0);
     assert!((effective_kappa(2, dk, s, r).unwrap() - kappa).abs() < 1e-13);
 }
+
+/// `v` rotated by the rotation `r` (row-major 3×3), vertex by vertex.
+fn rotate(r: [[f64; 3]; 3], v: &[f64]) -> Vec<f64> {
+    v.chunks(3)
+        .flat_map(|p| (0..3).map(move |i| (0..3).map(|j| r[i][j] * p[j]).sum::<f64>()))
+        .collect()
+}
+
+/// The static response agrees with the spectral sum Σ (Fᵀv_k)²/λ_k over the non-rigid
+/// eigenpairs of the dense full Hessian (an independent path: no gauge dofs, no sparse factor).
+#[test]
+fn radial_stiffness_matches_the_dense_spectral_sum() {
+    let (model, x) = relaxed(0.7, 2.5);
+    let h = dense_hessian(&model, &x);
+    let eig = nalgebra::SymmetricEigen::new(h);
+    let top = eig.eigenvalues.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let q = rigid_modes(&x).unwrap();
+    let bw = super::harmonics::boundary_weights(&model, &x).unwrap();
+    for l in [2u32, 3] {
+        let k = radial_stiffness(&model, &x, l).unwrap();
+        assert_eq!(k.per_m.len(), 2 * l as usize + 1);
+        for (im, m) in (-(l as i32)..=(l as i32)).enumerate() {
+            let mut f = vec![0.0; x.len()];
+            let mut norm_t = 0.0;
+            for (&v, n) in bw.vertices.iter().zip(&bw.dirs) {
+                let y = ylm_at(l, m, *n);
+                norm_t += bw.w[v] * y * y;
+                for c in 0..3 {
+                    f[3 * v + c] = bw.w[v] * y * n[c];
+                }
+            }
+            for u in &q {
+                let a = super::dot(&f, u);
+                super::axpy(-a, u, &mut f);
+            }
+            let fv = DVector::from_vec(f);
+            let mut work = 0.0;
+            for (kk, &lam) in eig.eigenvalues.iter().enumerate() {
+                let v = eig.eigenvectors.column(kk);
+                let c = v.dot(&fv);
+                // The six rigid modes (|λ| ~ round-off) carry none of the equilibrated load.
+                if lam.abs() > 1e-9 * top {
+                    work += c * c / lam;
+                } else {
+                    assert!(c.abs() < 1e-9 * fv.norm(), "load on a rigid mode: {c:e}");
+                }
+            }
+            let want = norm_t / work;
+            let got = k.per_m[im];
+            assert!(
+                (got - want).abs() <= 1e-7 * want,
+                "l = {l}, m = {m}: {got} against {want}"
+            );
+        }
+        let total: f64 = k.per_m.iter().map(|v| 1.0 / v).sum::<f64>();
+        assert!(k.mean > 0.0 && total > 0.0);
+    }
+}
+
+/// The m-averaged stiffness does not depend on how the ball is turned against the harmonics'
+/// axes (the per-m values do), and bending stiffens the higher l more.
+#[test]
+fn radial_stiffness_is_rotation_invariant_and_bending_stiffens_high_l() {
+    // κ_m = 0 at λ_m = 1: the rest mesh is the equilibrium, and so is any rotation of it.
+    let mesh = elastocap_mesh::ball(1.0, 0.45, 3).unwrap();
+    let flat = Material {
+        kappa_m: 0.0,
+        ..Material::paper(0.4)
+    };
+    let model = Model::new(&mesh, flat, conventions(), 1.0).unwrap();
+    let x = model.rest_positions().to_vec();
+    let (c, s) = (0.6f64, 0.8f64);
+    let (c2, s2) = (0.28f64, 0.96f64);
+    // A rotation about z followed by one about x.
+    let rz = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]];
+    let rx = [[1.0, 0.0, 0.0], [0.0, c2, -s2], [0.0, s2, c2]];
+    let xr = rotate(rx, &rotate(rz, &x));
+    let a = radial_stiffnesses(&model, &x, &[2, 3]).unwrap();
+    let b = radial_stiffnesses(&model, &xr, &[2, 3]).unwrap();
+    for (ka, kb) in a.iter().zip(&b) {
+        assert!(
+            (ka.mean - kb.mean).abs() <= 1e-9 * ka.mean,
+            "l = {}: {} against {}",
+            ka.l,
+            ka.mean,
+            kb.mean
+        );
+        let spread = ka
+            .per_m
+            .iter()
+            .zip(&kb.per_m)
+            .map(|(p, q)| (p - q).abs() / p)
+            .fold(0.0, f64::max);
+        assert!(spread > 1e-6, "per-m values should see the rotation");
+    }
+    let (bent_model, bent_x) = relaxed(1.0, 2.5);
+    let bent = radial_stiffnesses(&bent_model, &bent_x, &[2, 3]).unwrap();
+    // ΔK_l grows with l(l + 1)(l − 1)(l + 2): 24 for l = 2, 120 for l = 3.
+    let d2 = bent[0].mean - a[0].mean;
+    let d3 = bent[1].mean - a[1].mean;
+    assert!(d2 > 0.0 && d3 > 2.0 * d2, "ΔK_2 {d2}, ΔK_3 {d3}");
+}
+
+#[test]
+fn radial_stiffness_refuses_bad_input_and_unstable_states() {
+    let (model, x) = relaxed(1.0, 2.5);
+    assert!(matches!(
+        radial_stiffness(&model, &x, 0),
+        Err(Error::InvalidParameter { name: "l", .. })
+    ));
+    assert!(matches!(
+        radial_stiffness(&model, &x, 21),
+        Err(Error::InvalidParameter { name: "l", .. })
+    ));
+    assert!(radial_stiffnesses(&model, &x, &[]).is_err());
+    assert!(radial_stiffness(&model, &x[1..], 2).is_err());
+    let mut bad = x.clone();
+    bad[4] = f64::NAN;
+    assert!(radial_stiffness(&model, &bad, 2).is_err());
+    // The unrelaxed rest mesh under the flat bending reference is not a stable state.
+    let r = radial_stiffness(&model, model.rest_positions(), 2);
+    assert!(matches!(r, Err(Error::InvalidInput { .. })), "{r:?}");
+}
