@@ -8,6 +8,13 @@
 //! eigenvalue implies, against the lattice κ = √3κ_m/2, Eq. kappamtokappa's κ_m/(2√3) and the
 //! μ of the pinned-boundary calibration (`measure_moduli`) and of the sliding one
 //! (`measure_mu_sliding`).
+//!
+//! And the static normal stiffness K_l of the same passive states to radial surface tractions
+//! Y_lm n, l = 2, 3, 4 (`radial_stiffnesses`): in Eq. DispersionSphere's static limit
+//! K_l = (l − 1)(l + 2)[|Γ_c(l)|μ/R + (γ + κ l(l + 1)/R²)/R²], so K_2 without bending gives μ,
+//! the stiffening by κ_m over the γ slope gives κ_eff for each l (l = 3 and 4 included, whose
+//! bent modes the eigenvalue search does not reach), and K_2 extrapolated linearly in γ gives the
+//! threshold of the static linear theory of the ball itself (panel c, along the sweep).
 
 use super::Scene;
 use crate::ctx::Ctx;
@@ -19,7 +26,7 @@ use elastocap_springs::measure::{measure_moduli, measure_mu_sliding};
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::spectrum::{
     Spectrum, SpectrumOptions, SpectrumStep, StateSpectrum, effective_kappa, effective_mu,
-    modes_at, predicted_threshold_gamma, sweep_with_spectrum, zero_crossing,
+    modes_at, predicted_threshold_gamma, radial_stiffnesses, sweep_with_spectrum, zero_crossing,
 };
 use elastocap_springs::sweep::SweepOptions;
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};
@@ -71,8 +78,19 @@ fn relax(model: &Model) -> anyhow::Result<Vec<f64>> {
     Ok(x)
 }
 
-/// The spectrum of the ball relaxed at λ_m with bending κ_m, and its surface stress.
-fn passive(mesh: &TetMesh, kappa_m: f64, lambda_m: f64) -> anyhow::Result<(f64, StateSpectrum)> {
+/// Name of the static threshold among the predictions: K_2's linear zero.
+const STATIC_ZERO: &str = "static K_2, linear in γ";
+
+/// Polar numbers of the static normal stiffness ([`radial_stiffnesses`]).
+const STATIC_LS: [u32; 3] = [2, 3, 4];
+
+/// The spectrum of the ball relaxed at λ_m with bending κ_m, its surface stress and its static
+/// normal stiffness K_l for [`STATIC_LS`].
+fn passive(
+    mesh: &TetMesh,
+    kappa_m: f64,
+    lambda_m: f64,
+) -> anyhow::Result<(f64, StateSpectrum, Vec<f64>)> {
     let mat = Material {
         kappa_m,
         ..Material::paper(ALPHA_M)
@@ -84,10 +102,59 @@ fn passive(mesh: &TetMesh, kappa_m: f64, lambda_m: f64) -> anyhow::Result<(f64, 
         ..Default::default()
     };
     let mut sp = Spectrum::new(&model, opts)?;
+    let k = radial_stiffnesses(&model, &x, &STATIC_LS)?;
     Ok((
         model_surface_stress(&model),
         modes_at(&mut sp, &model, &x, None)?,
+        k.iter().map(|r| r.mean).collect(),
     ))
+}
+
+/// The static normal stiffness of the passive ball and what it implies (module docs).
+#[derive(Clone, Debug)]
+struct Statics {
+    /// K_l at λ_m = 1 without bending and with κ_m, l = [`STATIC_LS`].
+    k0: Vec<f64>,
+    kk: Vec<f64>,
+    /// dK_l/dγ without bending (λ_m = 1 and 1 − δ).
+    slope0: Vec<f64>,
+    /// dK_2/dγ with κ_m.
+    slope2_k: f64,
+    /// κ_eff of each l: ΔK_l R²/(l(l + 1) s_l) with the slope without bending.
+    kappa_eff: Vec<f64>,
+    /// μ = K_2(κ_m = 0)/(4 · 19/20): the elastic part of the static l = 2 stiffness.
+    mu: f64,
+    /// γ (< 0) where K_2 with κ_m, extrapolated linearly from λ_m = 1, reaches zero.
+    zero: f64,
+}
+
+impl Statics {
+    /// From K_l at (κ_m = 0, λ_m = 1), (0, 1 − δ), (κ_m, 1), (κ_m, 1 − δ), each with its γ.
+    fn new(
+        p0: (f64, &[f64]),
+        p0s: (f64, &[f64]),
+        pk: (f64, &[f64]),
+        pks: (f64, &[f64]),
+    ) -> anyhow::Result<Self> {
+        let slope0: Vec<f64> = (0..STATIC_LS.len())
+            .map(|i| (p0.1[i] - p0s.1[i]) / (p0.0 - p0s.0))
+            .collect();
+        let kappa_eff = STATIC_LS
+            .iter()
+            .enumerate()
+            .map(|(i, &l)| effective_kappa(l, pk.1[i] - p0.1[i], slope0[i], RADIUS))
+            .collect::<Result<Vec<f64>, _>>()?;
+        let slope2_k = (pk.1[0] - pks.1[0]) / (pk.0 - pks.0);
+        Ok(Statics {
+            k0: p0.1.to_vec(),
+            kk: pk.1.to_vec(),
+            slope0,
+            slope2_k,
+            kappa_eff,
+            mu: p0.1[0] / (4.0 * 0.95 / RADIUS),
+            zero: pk.0 - pk.1[0] / slope2_k,
+        })
+    }
 }
 
 /// Cluster means of l = 2 (5 modes) and l = 3 (7 modes).
@@ -98,25 +165,36 @@ fn clusters(s: &StateSpectrum) -> (Option<f64>, Option<f64>) {
 /// κ_eff from the l = 2 shape quintet at each bending constant of `kappa_ms`, against the
 /// quintet without bending (`l2_kappa0`, at λ_m = 1): κ_eff = Δλ₂ R²/(6 s) with the slope s =
 /// dλ₂/dγ measured at that κ_m ([`effective_kappa`]). Rows (κ_m, κ_eff, κ_eff/κ_m, s).
+/// The fifth entry of a row: κ_eff of each l of [`STATIC_LS`] from the static stiffness at
+/// that κ_m (against `statics`' K_l without bending, over its slope without bending).
 fn kappa_eff_curve(
     mesh: &TetMesh,
     kappa_ms: &[f64],
     l2_kappa0: f64,
-) -> anyhow::Result<Vec<(f64, f64, f64, f64)>> {
+    statics: &Statics,
+) -> anyhow::Result<Vec<CurveRow>> {
     let mut rows = Vec::new();
     for &km in kappa_ms {
-        let (g1, s1) = passive(mesh, km, 1.0)?;
-        let (g2, s2) = passive(mesh, km, 1.0 - SLOPE_STEP)?;
+        let (g1, s1, k1) = passive(mesh, km, 1.0)?;
+        let (g2, s2, _) = passive(mesh, km, 1.0 - SLOPE_STEP)?;
         let (m1, m2) = (clusters(&s1).0, clusters(&s2).0);
         let (Some(m1), Some(m2)) = (m1, m2) else {
             return Err(anyhow!("no l = 2 quintet at κ_m = {km}"));
         };
         let slope = (m1 - m2) / (g1 - g2);
         let k = effective_kappa(2, m1 - l2_kappa0, slope, RADIUS)?;
-        rows.push((km, k, k / km, slope));
+        let st = STATIC_LS
+            .iter()
+            .enumerate()
+            .map(|(i, &l)| effective_kappa(l, k1[i] - statics.k0[i], statics.slope0[i], RADIUS))
+            .collect::<Result<Vec<f64>, _>>()?;
+        rows.push((km, k, k / km, slope, st));
     }
     Ok(rows)
 }
+
+/// (κ_m, κ_eff of the l = 2 quintet, their ratio, dλ₂/dγ, static κ_eff per l).
+type CurveRow = (f64, f64, f64, f64, Vec<f64>);
 
 fn modes_json(s: &StateSpectrum) -> serde_json::Value {
     json!(
@@ -157,6 +235,9 @@ fn sweep_options(step: f64) -> SweepOptions {
 /// effective moduli they imply, the sweep with the spectrum at each accepted state, the fold, the
 /// measured l = 2 zero and the predicted thresholds.
 struct Analysis {
+    statics: Statics,
+    /// (γ, K_2, K_3) at the accepted states before the snap.
+    k_track: Vec<(f64, f64, f64)>,
     moduli: elastocap_springs::measure::Moduli,
     mu_pinned: f64,
     sliding: elastocap_springs::measure::SlidingMu,
@@ -193,15 +274,18 @@ fn analyse(
     let kappa_m = material.kappa_m;
     let mut passive_json = Vec::new();
     let mut means = Vec::new();
+    let mut static_k: Vec<(f64, f64, f64, Vec<f64>)> = Vec::new();
     for km in [0.0, kappa_m] {
         for lm in [1.0, 1.0 - SLOPE_STEP] {
-            let (gamma, s) = passive(mesh, km, lm)?;
+            let (gamma, s, k) = passive(mesh, km, lm)?;
             let (m2, m3) = clusters(&s);
             passive_json.push(json!({
                 "kappa_m": km, "lambda_m": lm, "gamma": gamma, "l2_mean": m2, "l3_mean": m3,
                 "l2_lowest": s.lowest_of_l(2), "converged": s.converged, "modes": modes_json(&s),
+                "static_l": STATIC_LS, "static_k": k,
             }));
             means.push((km, lm, gamma, m2, m3));
+            static_k.push((km, lm, gamma, k));
         }
     }
     let get = |km: f64, lm: f64| {
@@ -236,11 +320,26 @@ fn analyse(
     };
     let kappa_lattice = lattice_kappa(kappa_m);
     let kappa_paper = paper_kappa(kappa_m);
+    let sget = |km: f64, lm: f64| {
+        static_k
+            .iter()
+            .find(|m| m.0 == km && m.1 == lm)
+            .map(|m| (m.2, m.3.as_slice()))
+            .ok_or_else(|| anyhow!("no passive state at κ_m = {km}, λ_m = {lm}"))
+    };
+    let statics = Statics::new(
+        sget(0.0, 1.0)?,
+        sget(0.0, 1.0 - SLOPE_STEP)?,
+        sget(kappa_m, 1.0)?,
+        sget(kappa_m, 1.0 - SLOPE_STEP)?,
+    )?;
 
     // The sweep with the spectrum at each accepted state.
     let opts = sweep_options(step);
     let mut model = Model::new(mesh, material, conventions(), 1.0)?;
     let mut x = model.rest_positions().to_vec();
+    let probe_k = model.clone();
+    let mut k_track: Vec<(f64, f64, f64)> = Vec::new();
     let steps = sweep_with_spectrum(
         &mut model,
         &mut x,
@@ -250,8 +349,17 @@ fn analyse(
             ..Default::default()
         },
         None,
-        |_, _| {
+        |s, xs| {
             on_step();
+            // The static stiffness of each accepted state before the snap (none where the
+            // Hessian with the rigid motions fixed is not positive definite).
+            if s.spectrum.is_some() && !s.record.snap_through {
+                let mut m = probe_k.clone();
+                m.set_lambda_m(s.record.lambda_m)?;
+                if let Ok(k) = radial_stiffnesses(&m, xs, &STATIC_LS[..2]) {
+                    k_track.push((s.record.gamma_stress, k[0].mean, k[1].mean));
+                }
+            }
             Ok(())
         },
     )?;
@@ -296,8 +404,15 @@ fn analyse(
             predicted_threshold_gamma(2, mu, k, RADIUS).context(name)?,
         ))
     })
+    .chain(std::iter::once(Ok((
+        STATIC_ZERO.to_string(),
+        statics.mu,
+        statics.zero,
+    ))))
     .collect::<anyhow::Result<_>>()?;
     Ok(Analysis {
+        statics,
+        k_track,
         moduli,
         mu_pinned,
         sliding,
@@ -325,6 +440,8 @@ struct SeedNumbers {
     kappa_eff3: Option<f64>,
     measured: Option<f64>,
     predicted: Option<f64>,
+    /// K_2's linear zero ([`STATIC_ZERO`]).
+    predicted_static: Option<f64>,
     fold: Option<f64>,
 }
 
@@ -346,6 +463,10 @@ impl SeedNumbers {
             predicted: predictions
                 .iter()
                 .find(|p| p.0 == "μ pinned, κ_eff")
+                .map(|p| abs_gr(p.2)),
+            predicted_static: predictions
+                .iter()
+                .find(|p| p.0 == STATIC_ZERO)
                 .map(|p| abs_gr(p.2)),
             fold: fold_gamma.map(abs_gr),
         }
@@ -378,6 +499,8 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     let step = if ctx.quick { 0.05 } else { 0.025 };
     let pb = ctx.progress(sweep_options(step).grid().len() as u64, "sweep + spectrum");
     let Analysis {
+        statics,
+        k_track,
         moduli,
         mu_pinned,
         sliding,
@@ -404,6 +527,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         json!({"seed": seed, "vertices": vertices, "mu_pinned": a.mu_pinned,
                "kappa_eff_l2": a.kappa_eff2, "kappa_eff_l3": a.kappa_eff3,
                "measured_abs_gamma_r": a.measured, "predicted_abs_gamma_r": a.predicted,
+               "predicted_static_abs_gamma_r": a.predicted_static,
                "fold_abs_gamma_r": a.fold})
     };
     let first = SeedNumbers::of(
@@ -452,6 +576,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
             "runs": seeds_json,
             "measured_abs_gamma_r": spread(|s| s.measured),
             "predicted_abs_gamma_r": spread(|s| s.predicted),
+            "predicted_static_abs_gamma_r": spread(|s| s.predicted_static),
             "mu_pinned": spread(|s| Some(s.mu_pinned)),
             "kappa_eff_l2": spread(|s| Some(s.kappa_eff2)),
             "kappa_eff_l3": spread(|s| s.kappa_eff3),
@@ -510,12 +635,13 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     } else {
         &[0.625, 1.25, 5.0, 10.0]
     };
-    let mut curve = kappa_eff_curve(&mesh, kms, l2_kappa0)?;
+    let mut curve = kappa_eff_curve(&mesh, kms, l2_kappa0, &statics)?;
     curve.push((
         material.kappa_m,
         kappa_eff2,
         kappa_eff2 / material.kappa_m,
         s2_k,
+        statics.kappa_eff.clone(),
     ));
     curve.sort_by(|a, b| a.0.total_cmp(&b.0));
     // Least squares through the origin, κ_eff = c κ_m, and the largest relative departure.
@@ -528,7 +654,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     ctx.data(
         "kappa_eff_vs_kappa_m",
         json!({
-            "rows": curve.iter().map(|r| json!({"kappa_m": r.0, "kappa_eff_l2": r.1, "ratio": r.2, "slope_l2": r.3})).collect::<Vec<_>>(),
+            "rows": curve.iter().map(|r| json!({"kappa_m": r.0, "kappa_eff_l2": r.1, "ratio": r.2, "slope_l2": r.3, "static_l": STATIC_LS, "kappa_eff_static": r.4})).collect::<Vec<_>>(),
             "proportional_fit": c,
             "worst_relative_departure": worst,
             "lattice_ratio": lattice_kappa(1.0),
@@ -550,6 +676,20 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
         }),
     );
     ctx.data("passive", passive_json);
+    ctx.data(
+        "static_stiffness",
+        json!({
+            "l": STATIC_LS,
+            "k_kappa0": statics.k0, "k_kappa_m": statics.kk,
+            "slope_kappa0": statics.slope0, "slope_l2_kappa_m": statics.slope2_k,
+            "slope_continuum": STATIC_LS.iter().map(|&l| f64::from((l - 1) * (l + 2)) / (RADIUS * RADIUS)).collect::<Vec<_>>(),
+            "kappa_eff": statics.kappa_eff,
+            "mu_static_l2": statics.mu,
+            "l2_zero_gamma": statics.zero, "l2_zero_abs_gamma_r": abs_gr(statics.zero),
+            "track": k_track.iter().map(|t| json!({"gamma": t.0, "abs_gamma_r": abs_gr(t.0), "k2": t.1, "k3": t.2})).collect::<Vec<_>>(),
+            "method": "K_l = Σ_m⟨t_m, t_m⟩/Σ_m F_mᵀH⁻¹F_m for the radial tractions t_m = Y_lm n on the boundary (elastocap_springs::spectrum::radial_stiffnesses); slopes dK/dγ between λ_m = 1 and 1 − δ; κ_eff = ΔK_l R²/(l(l+1) s_l) with s_l without bending; μ = K_2(κ_m = 0)/(4·19/20) (Eq. DispersionSphere's elastic part (l−1)(l+2)|Γ_c(l)|μ/R); the zero: K_2 with κ_m extrapolated linearly in γ from λ_m = 1",
+        }),
+    );
     ctx.data(
         "threshold",
         json!({
@@ -642,7 +782,7 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     let kmax = curve.iter().map(|r| r.0).fold(0.0f64, f64::max) * 1.05;
     let ratio_line = |c: f64| vec![(0.0, 0.0), (kmax, c * kmax)];
     let mut kchart = Chart::new(
-        "b  κ_eff of the ball (l = 2) against κ_m",
+        "b  κ_eff of the ball against κ_m: l = 2 quintet, static K_l",
         Axis::lin("κ_m").range(0.0, kmax),
         Axis::lin("κ_eff").range(0.0, (lattice_kappa(1.0) * kmax).max(1e-12)),
     );
@@ -670,12 +810,60 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
             ratio_line(c),
             plot::color(7),
         ));
+    for (i, &l) in STATIC_LS.iter().enumerate() {
+        let mut st = Series::line(
+            &format!("static K_{l} (l = {l})"),
+            curve.iter().map(|r| (r.0, r.4[i])).collect(),
+            l_color(l),
+        );
+        st.style = plot::Style::LinePoints;
+        kchart = kchart.with(st);
+    }
+    // Panel c: the static stiffness along the sweep, and K_2's tangent at λ_m = 1.
+    let kpts = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<(f64, f64)> {
+        k_track.iter().map(|t| (abs_gr(t.0), f(t))).collect()
+    };
+    let k2max = k_track.iter().map(|t| t.1).fold(statics.kk[0], f64::max) * 1.1;
+    let zx = abs_gr(statics.zero);
+    let cmax = zx.max(fold_gamma.map_or(0.0, abs_gr)) * 1.1;
+    let mut sc = Chart::new(
+        &format!(
+            "c  static K_2 along the sweep (μ = K_2(κ_m = 0)/3.8 = {:.3})",
+            statics.mu
+        ),
+        Axis::lin("|γ̃_R| (μ pinned)").range(0.0, cmax.max(1e-9)),
+        Axis::lin("K_2, pressure per normal displacement").range(0.0, k2max),
+    );
+    sc.legend = Legend::Outside;
+    let mut k2 = Series::line("K_2 (κ_m on)", kpts(|t| t.1), l_color(2));
+    k2.style = plot::Style::LinePoints;
+    sc = sc.with(k2).with(Series::dashed(
+        &format!("tangent at λ_m = 1, zero at {zx:.2}"),
+        vec![(abs_gr(0.0), statics.kk[0]), (zx, 0.0)],
+        RGBColor(0, 0, 0),
+    ));
+    if let Some(z) = zero {
+        let xg = abs_gr(z);
+        sc = sc.with(Series::points(
+            &format!("l = 2 eigenvalue's zero ({xg:.2})"),
+            vec![(xg, 0.0)],
+            RGBColor(0, 0, 0),
+        ));
+    }
+    if let Some(g) = fold_gamma {
+        let xg = abs_gr(g);
+        sc = sc.with(Series::line(
+            &format!("fold of the sweep ({xg:.2})"),
+            vec![(xg, 0.0), (xg, k2max)],
+            RGBColor(0, 0, 0),
+        ));
+    }
     // Wider than one panel: the key outside names five thresholds.
     let grid = plot::Grid {
-        rows: 2,
+        rows: 3,
         cols: 1,
-        charts: &[chart, kchart],
+        charts: &[chart, kchart, sc],
     };
-    plot::save_custom(ctx, "", (860, 880), &grid)?;
+    plot::save_custom(ctx, "", (860, 1320), &grid)?;
     Ok(())
 }
