@@ -92,9 +92,18 @@ pub(super) struct BoundaryWeights {
     pub dirs: Vec<[f64; 3]>,
 }
 
-/// [`BoundaryWeights`] of `model`'s boundary at `x` (length and finiteness checked by the
-/// caller). Errors: a boundary vertex at the centroid ([`Error::InvalidInput`]).
+/// [`BoundaryWeights`] of `model`'s boundary at `x`. Errors: `x` of the wrong length or not
+/// finite, a boundary vertex at the centroid ([`Error::InvalidInput`]).
 pub(super) fn boundary_weights(model: &Model, x: &[f64]) -> Result<BoundaryWeights, Error> {
+    if x.len() != model.dim() || !x.iter().all(|v| v.is_finite()) {
+        return Err(Error::InvalidInput {
+            what: format!(
+                "positions must be {} finite values, got {}",
+                model.dim(),
+                x.len()
+            ),
+        });
+    }
     let topo = model.topology();
     let p = |i: usize| [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
     let mut w = vec![0.0; model.n_vertices()];
@@ -174,15 +183,6 @@ impl SurfaceBasis {
     /// `l_max` above 20 ([`Error::InvalidInput`], [`Error::InvalidParameter`]), or a Gram
     /// matrix that is not positive definite (too few vertices for `l_max`; [`Error::Fit`]).
     pub fn new(model: &Model, x: &[f64], l_max: Option<u32>) -> Result<Self, Error> {
-        if x.len() != model.dim() || !x.iter().all(|v| v.is_finite()) {
-            return Err(Error::InvalidInput {
-                what: format!(
-                    "positions must be {} finite values, got {}",
-                    model.dim(),
-                    x.len()
-                ),
-            });
-        }
         let BoundaryWeights {
             vertices,
             w,

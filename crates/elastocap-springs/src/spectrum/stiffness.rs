@@ -5,7 +5,7 @@ use super::harmonics::{BoundaryWeights, boundary_weights, ylm_at};
 use super::{axpy, dot, rigid_modes};
 use crate::model::Model;
 use crate::solve::{Newton, NewtonOptions};
-use crate::{Error, Objective};
+use crate::Error;
 
 /// The normal stiffness of one polar number l ([`radial_stiffness`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -51,15 +51,6 @@ pub fn radial_stiffnesses(
     x: &[f64],
     ls: &[u32],
 ) -> Result<Vec<RadialStiffness>, Error> {
-    if x.len() != model.dim() || !x.iter().all(|v| v.is_finite()) {
-        return Err(Error::InvalidInput {
-            what: format!(
-                "positions must be {} finite values, got {}",
-                model.dim(),
-                x.len()
-            ),
-        });
-    }
     if ls.is_empty() {
         return Err(Error::InvalidInput {
             what: "no polar number l given".into(),
