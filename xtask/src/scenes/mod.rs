@@ -92,7 +92,7 @@ fn areas() -> [Area; 7] {
                 "crates/elastocap-mesh",
                 "crates/elastocap-shape",
                 "crates/elastocap-springs",
-                "xtask/src/scenes/spectrum.rs",
+                "xtask/src/scenes/spectrum",
             ],
         },
         Area {

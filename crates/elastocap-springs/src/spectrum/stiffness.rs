@@ -3,9 +3,9 @@
 
 use super::harmonics::{BoundaryWeights, boundary_weights, ylm_at};
 use super::{axpy, dot, rigid_modes};
+use crate::Error;
 use crate::model::Model;
 use crate::solve::{Newton, NewtonOptions};
-use crate::Error;
 
 /// The normal stiffness of one polar number l ([`radial_stiffness`]).
 #[derive(Clone, Debug, PartialEq)]

@@ -16,9 +16,14 @@
 //! bent modes the eigenvalue search does not reach), and K_2 extrapolated linearly in γ gives the
 //! threshold of the static linear theory of the ball itself (panel c, along the sweep).
 
+mod figure;
+mod statics;
+
+use statics::Statics;
+
 use super::Scene;
 use crate::ctx::Ctx;
-use crate::plot::{self, Axis, Chart, Legend, Series, color};
+use crate::plot::color;
 use anyhow::{Context, anyhow};
 use elastocap_mesh::{Solid, TetMesh, ball, edge_for_vertices};
 use elastocap_springs::continuum::{lattice_kappa, model_surface_stress, paper_kappa};
@@ -108,53 +113,6 @@ fn passive(
         modes_at(&mut sp, &model, &x, None)?,
         k.iter().map(|r| r.mean).collect(),
     ))
-}
-
-/// The static normal stiffness of the passive ball and what it implies (module docs).
-#[derive(Clone, Debug)]
-struct Statics {
-    /// K_l at λ_m = 1 without bending and with κ_m, l = [`STATIC_LS`].
-    k0: Vec<f64>,
-    kk: Vec<f64>,
-    /// dK_l/dγ without bending (λ_m = 1 and 1 − δ).
-    slope0: Vec<f64>,
-    /// dK_2/dγ with κ_m.
-    slope2_k: f64,
-    /// κ_eff of each l: ΔK_l R²/(l(l + 1) s_l) with the slope without bending.
-    kappa_eff: Vec<f64>,
-    /// μ = K_2(κ_m = 0)/(4 · 19/20): the elastic part of the static l = 2 stiffness.
-    mu: f64,
-    /// γ (< 0) where K_2 with κ_m, extrapolated linearly from λ_m = 1, reaches zero.
-    zero: f64,
-}
-
-impl Statics {
-    /// From K_l at (κ_m = 0, λ_m = 1), (0, 1 − δ), (κ_m, 1), (κ_m, 1 − δ), each with its γ.
-    fn new(
-        p0: (f64, &[f64]),
-        p0s: (f64, &[f64]),
-        pk: (f64, &[f64]),
-        pks: (f64, &[f64]),
-    ) -> anyhow::Result<Self> {
-        let slope0: Vec<f64> = (0..STATIC_LS.len())
-            .map(|i| (p0.1[i] - p0s.1[i]) / (p0.0 - p0s.0))
-            .collect();
-        let kappa_eff = STATIC_LS
-            .iter()
-            .enumerate()
-            .map(|(i, &l)| effective_kappa(l, pk.1[i] - p0.1[i], slope0[i], RADIUS))
-            .collect::<Result<Vec<f64>, _>>()?;
-        let slope2_k = (pk.1[0] - pks.1[0]) / (pk.0 - pks.0);
-        Ok(Statics {
-            k0: p0.1.to_vec(),
-            kk: pk.1.to_vec(),
-            slope0,
-            slope2_k,
-            kappa_eff,
-            mu: p0.1[0] / (4.0 * 0.95 / RADIUS),
-            zero: pk.0 - pk.1[0] / slope2_k,
-        })
-    }
 }
 
 /// Cluster means of l = 2 (5 modes) and l = 3 (7 modes).
@@ -703,167 +661,21 @@ fn spectrum(ctx: &mut Ctx) -> anyhow::Result<()> {
     );
     ctx.data("steps", rows_json);
 
-    // The picture: eigenvalue against |γ̃_R| per l, and the predicted thresholds.
-    let mut by_l: std::collections::BTreeMap<u32, Vec<(f64, f64)>> = Default::default();
-    let mut after: Vec<(f64, f64)> = Vec::new();
-    for s in &steps {
-        let Some(sp) = &s.spectrum else { continue };
-        for m in &sp.modes {
-            let p = (abs_gr(s.record.gamma_stress), m.eigenvalue);
-            if s.record.snap_through {
-                after.push(p);
-            } else {
-                by_l.entry(m.harmonics.dominant_l).or_default().push(p);
-            }
-        }
-    }
-    let ymax = by_l.values().flatten().map(|p| p.1).fold(0.0f64, f64::max) * 1.05;
-    let xmax = predictions
-        .iter()
-        .map(|p| abs_gr(p.2))
-        .chain(fold_gamma.map(abs_gr))
-        .fold(0.0f64, f64::max)
-        * 1.08;
-    let mut chart = Chart::new(
-        &format!(
-            "a  Hessian spectrum, {}-vertex ball{}, α_m = {ALPHA_M}",
-            mesh.vertices.len(),
-            if ctx.quick { ", quick" } else { "" }
-        ),
-        Axis::lin(&format!(
-            "|γ̃_R| = |γ|/(μR), μ = μ_pin = {mu_pinned:.2} (pinned boundary)"
-        ))
-        .range(0.0, xmax),
-        Axis::lin("eigenvalue of the Hessian").range(-0.05 * ymax, ymax),
-    );
-    chart.legend = Legend::Outside;
-    for (l, pts) in &by_l {
-        chart = chart.with(Series::points(
-            &format!("l = {l}"),
-            pts.clone(),
-            l_color(*l),
-        ));
-    }
-    if !after.is_empty() {
-        chart = chart.with(Series::points(
-            "after the snap (any l)",
-            after,
-            plot::color(7),
-        ));
-    }
-    for (i, (name, _, g)) in predictions.iter().enumerate() {
-        let xg = abs_gr(*g);
-        let line = vec![(xg, -0.05 * ymax), (xg, ymax)];
-        chart = chart.with(Series::dashed(
-            // The static l = 2 threshold of Eq. DispersionSphere with these μ and κ (short:
-            // the key beside the plot has about 35 characters).
-            &format!("l = 2: {} ({xg:.2})", name.replace("μ pinned", "μ_pin")),
-            line,
-            plot::color(8 + i),
-        ));
-    }
-    if let Some(g) = fold_gamma {
-        let xg = abs_gr(g);
-        chart = chart.with(Series::line(
-            &format!("fold of the sweep ({xg:.2})"),
-            vec![(xg, -0.05 * ymax), (xg, ymax)],
-            RGBColor(0, 0, 0),
-        ));
-    }
-    if let Some(z) = zero {
-        let xg = abs_gr(z);
-        chart = chart.with(Series::points(
-            &format!("l = 2 extrapolated to 0 ({xg:.2})"),
-            vec![(xg, 0.0)],
-            RGBColor(0, 0, 0),
-        ));
-    }
-    // Panel b: κ_eff of the l = 2 quintet against κ_m, beside the two constant ratios.
-    let kmax = curve.iter().map(|r| r.0).fold(0.0f64, f64::max) * 1.05;
-    let ratio_line = |c: f64| vec![(0.0, 0.0), (kmax, c * kmax)];
-    let mut kchart = Chart::new(
-        "b  κ_eff of the ball against κ_m: l = 2 quintet, static K_l",
-        Axis::lin("κ_m").range(0.0, kmax),
-        Axis::lin("κ_eff").range(0.0, (lattice_kappa(1.0) * kmax).max(1e-12)),
-    );
-    kchart.legend = Legend::Outside;
-    let mut measured = Series::line(
-        "measured (l = 2 quintet)",
-        curve.iter().map(|r| (r.0, r.1)).collect(),
-        RGBColor(0, 0, 0),
-    );
-    measured.style = plot::Style::LinePoints;
-    kchart = kchart
-        .with(measured)
-        .with(Series::dashed(
-            "lattice √3κ_m/2",
-            ratio_line(lattice_kappa(1.0)),
-            plot::color(10),
-        ))
-        .with(Series::dashed(
-            "Eq. kappamtokappa κ_m/(2√3)",
-            ratio_line(paper_kappa(1.0)),
-            plot::color(9),
-        ))
-        .with(Series::dashed(
-            &format!("best proportional ({c:.3} κ_m)"),
-            ratio_line(c),
-            plot::color(7),
-        ));
-    for (i, &l) in STATIC_LS.iter().enumerate() {
-        let mut st = Series::line(
-            &format!("static K_{l} (l = {l})"),
-            curve.iter().map(|r| (r.0, r.4[i])).collect(),
-            l_color(l),
-        );
-        st.style = plot::Style::LinePoints;
-        kchart = kchart.with(st);
-    }
-    // Panel c: the static stiffness along the sweep, and K_2's tangent at λ_m = 1.
-    let kpts = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<(f64, f64)> {
-        k_track.iter().map(|t| (abs_gr(t.0), f(t))).collect()
-    };
-    let k2max = k_track.iter().map(|t| t.1).fold(statics.kk[0], f64::max) * 1.1;
-    let zx = abs_gr(statics.zero);
-    let cmax = zx.max(fold_gamma.map_or(0.0, abs_gr)) * 1.1;
-    let mut sc = Chart::new(
-        &format!(
-            "c  static K_2 along the sweep (μ = K_2(κ_m = 0)/3.8 = {:.3})",
-            statics.mu
-        ),
-        Axis::lin("|γ̃_R| (μ pinned)").range(0.0, cmax.max(1e-9)),
-        Axis::lin("K_2, pressure per normal displacement").range(0.0, k2max),
-    );
-    sc.legend = Legend::Outside;
-    let mut k2 = Series::line("K_2 (κ_m on)", kpts(|t| t.1), l_color(2));
-    k2.style = plot::Style::LinePoints;
-    sc = sc.with(k2).with(Series::dashed(
-        &format!("tangent at λ_m = 1, zero at {zx:.2}"),
-        vec![(abs_gr(0.0), statics.kk[0]), (zx, 0.0)],
-        RGBColor(0, 0, 0),
-    ));
-    if let Some(z) = zero {
-        let xg = abs_gr(z);
-        sc = sc.with(Series::points(
-            &format!("l = 2 eigenvalue's zero ({xg:.2})"),
-            vec![(xg, 0.0)],
-            RGBColor(0, 0, 0),
-        ));
-    }
-    if let Some(g) = fold_gamma {
-        let xg = abs_gr(g);
-        sc = sc.with(Series::line(
-            &format!("fold of the sweep ({xg:.2})"),
-            vec![(xg, 0.0), (xg, k2max)],
-            RGBColor(0, 0, 0),
-        ));
-    }
-    // Wider than one panel: the key outside names five thresholds.
-    let grid = plot::Grid {
-        rows: 3,
-        cols: 1,
-        charts: &[chart, kchart, sc],
-    };
-    plot::save_custom(ctx, "", (860, 1320), &grid)?;
+    figure::draw(
+        ctx,
+        &figure::Figure {
+            steps: &steps,
+            predictions: &predictions,
+            fold_gamma,
+            zero,
+            mu_pinned,
+            curve: &curve,
+            best_ratio: c,
+            k_track: &k_track,
+            statics: &statics,
+            vertices: mesh.vertices.len(),
+            quick: ctx.quick,
+        },
+    )?;
     Ok(())
 }
