@@ -20,6 +20,7 @@ use crate::Error;
 use crate::continuum::model_surface_stress;
 use crate::measure::measure_moduli;
 use crate::model::{Conventions, Material, Model};
+use crate::spectrum::static_l2_threshold;
 use crate::sweep::{SweepOptions, SweepStart, sweep_with};
 use elastocap_mesh::{TetMesh, ball};
 use std::ops::ControlFlow;
@@ -419,6 +420,12 @@ pub struct LimitRun {
     pub mu: f64,
     /// The sweep to the first transition.
     pub run: FirstTransition,
+    /// |γ̃_R| (with `mu`) of the static linear threshold of this ball
+    /// ([`crate::spectrum::static_l2_threshold`], at the calibration's tolerance); `None` when
+    /// it could not be computed, with the reason in `static_error`.
+    pub static_threshold: Option<f64>,
+    /// Why `static_threshold` is missing.
+    pub static_error: Option<String>,
 }
 
 /// The continuum-limit study: every run, the transition extrapolated to a → 0 and the
@@ -507,12 +514,16 @@ pub fn continuum_limit_with(
         let run = first_transition_with(&mesh, material, c, mm.mu_spheroid, &opts.sweep, |st| {
             on_step(edge, seed, st)
         })?;
+        let st = static_l2_threshold(&mesh, material, c, opts.mu_gradient_tol)
+            .map(|g| g.abs() / mm.mu_spheroid);
         let r = LimitRun {
             edge,
             seed,
             material,
             mu: mm.mu_spheroid,
             run,
+            static_threshold: st.as_ref().ok().copied(),
+            static_error: st.err().map(|e| e.to_string()),
         };
         on_run(&r);
         Ok(r)

@@ -16,7 +16,7 @@ use elastocap_springs::measure::{
 use elastocap_springs::solve::{Newton, NewtonOptions};
 use elastocap_springs::spectrum::{
     Spectrum, SpectrumOptions, effective_kappa, modes_at, predicted_threshold_gamma,
-    radial_stiffnesses, sweep_with_spectrum, zero_crossing,
+    radial_stiffnesses, static_l2_threshold, sweep_with_spectrum, zero_crossing,
 };
 use elastocap_springs::sweep::{SweepOptions, sweep};
 use elastocap_springs::transition::{ContinuumLimit, LimitOptions, continuum_limit};
@@ -257,7 +257,23 @@ pub fn static_l2() -> Result<StaticL2, String> {
             let (g2, k2) = at(2.5, 0.975)?;
             let (_, f1) = at(0.0, 1.0)?;
             let (h2, f2) = at(0.0, 0.975)?;
-            let zero = -k1[0] / ((k1[0] - k2[0]) / (g1 - g2));
+            // The library's static threshold, from the same two passive states.
+            let zero = static_l2_threshold(
+                &mesh,
+                Material {
+                    kappa_m: 2.5,
+                    ..Material::paper(0.4)
+                },
+                conventions(),
+                1e-10,
+            )
+            .map_err(e)?;
+            let manual = g1 - k1[0] / ((k1[0] - k2[0]) / (g1 - g2));
+            if (zero - manual).abs() > 1e-9 * manual.abs() {
+                return Err(format!(
+                    "static_l2_threshold {zero} differs from K_2's own extrapolation {manual}"
+                ));
+            }
             let mut kappa_eff = [0.0; 3];
             for (i, &l) in ls.iter().enumerate() {
                 let s0 = (f1[i] - f2[i]) / (g1 - h2);

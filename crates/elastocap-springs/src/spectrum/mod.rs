@@ -74,7 +74,9 @@ mod track;
 
 pub use harmonics::{Family, Harmonics, LShare, SurfaceBasis, default_l_max, ylm_and_gradient};
 use std::time::Instant;
-pub use stiffness::{RadialStiffness, radial_stiffness, radial_stiffnesses};
+pub use stiffness::{
+    RadialStiffness, STATIC_SLOPE_STEP, radial_stiffness, radial_stiffnesses, static_l2_threshold,
+};
 pub use theory::{effective_kappa, effective_mu, predicted_threshold_gamma};
 pub use track::{Mode, SpectrumStep, StateSpectrum, modes_at, sweep_with_spectrum, zero_crossing};
 

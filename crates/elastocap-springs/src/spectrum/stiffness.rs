@@ -127,3 +127,55 @@ pub fn radial_stiffnesses(
     }
     Ok(out)
 }
+
+/// λ_m step of [`static_l2_threshold`]'s slope.
+pub const STATIC_SLOPE_STEP: f64 = 0.025;
+
+/// The l = 2 threshold of the static linear theory of the ball itself: γ (< 0, the network's
+/// surface stress, [`crate::continuum::model_surface_stress`]) where its static normal
+/// stiffness K_2 ([`radial_stiffness`]), extrapolated linearly in γ from the passive state at
+/// λ_m = 1 with its slope between λ_m = 1 and 1 − [`STATIC_SLOPE_STEP`], reaches zero. Each
+/// state is relaxed from the rest positions to ‖g‖∞ ≤ `gradient_tol` with the rigid motions
+/// fixed. No fitted parameter: on the paper's ball it lies 7 % beyond the zero of the lowest
+/// l = 2 eigenvalue and 15 % beyond the sweep's fold (docs/springs.md, "Spectrum").
+///
+/// Errors: a relaxation that does not converge, a K_2 that does not fall with γ
+/// ([`Error::InvalidInput`]); what [`Model::new`], [`Newton`] and [`radial_stiffness`] reject.
+pub fn static_l2_threshold(
+    mesh: &elastocap_mesh::TetMesh,
+    material: crate::Material,
+    conventions: crate::Conventions,
+    gradient_tol: f64,
+) -> Result<f64, Error> {
+    let mut pts = Vec::with_capacity(2);
+    for lambda_m in [1.0, 1.0 - STATIC_SLOPE_STEP] {
+        let model = Model::new(mesh, material, conventions, lambda_m)?;
+        let mut x = model.rest_positions().to_vec();
+        let opts = NewtonOptions {
+            gradient_tol,
+            fixed: model.gauge_dofs(&x)?,
+            lowest_eigenvalue: false,
+            ..Default::default()
+        };
+        let rep = Newton::new(&model, opts)?.minimize(&model, &mut x)?;
+        if !rep.converged {
+            return Err(Error::InvalidInput {
+                what: format!(
+                    "the passive relaxation at λ_m = {lambda_m} did not converge (‖g‖∞ = {:e})",
+                    rep.gradient_inf
+                ),
+            });
+        }
+        let k = radial_stiffness(&model, &x, 2)?.mean;
+        pts.push((crate::continuum::model_surface_stress(&model), k));
+    }
+    let (g1, k1) = pts[0];
+    let (g2, k2) = pts[1];
+    let slope = (k1 - k2) / (g1 - g2);
+    if !(slope > 0.0 && slope.is_finite()) {
+        return Err(Error::InvalidInput {
+            what: format!("K_2 does not fall as the surface stress falls (dK_2/dγ = {slope:e})"),
+        });
+    }
+    Ok(g1 - k1 / slope)
+}

@@ -420,3 +420,30 @@ fn radial_stiffness_refuses_bad_input_and_unstable_states() {
     let r = radial_stiffness(&model, model.rest_positions(), 2);
     assert!(matches!(r, Err(Error::InvalidInput { .. })), "{r:?}");
 }
+
+/// Bending moves the static threshold out, by about 6κ_eff (the K_2 stiffening over its slope);
+/// without bending it sits near Eq. DispersionSphere's −19/20 μ (within the network's 20 %
+/// steeper tension slope); a relaxation that cannot converge is an error, not a number.
+#[test]
+fn static_l2_threshold_orders_with_bending_and_reports_failures() {
+    let mesh = elastocap_mesh::ball(1.0, 0.45, 3).unwrap();
+    let mat = |kappa_m: f64| Material {
+        kappa_m,
+        ..Material::paper(0.4)
+    };
+    let flat = static_l2_threshold(&mesh, mat(0.0), conventions(), 1e-10).unwrap();
+    let bent = static_l2_threshold(&mesh, mat(2.5), conventions(), 1e-10).unwrap();
+    assert!(flat < 0.0 && bent < 1.5 * flat, "{flat} {bent}");
+    // μ of this coarse ball from its own K_2 without bending: the threshold over −19/20 μ.
+    let model = Model::new(&mesh, mat(0.0), conventions(), 1.0).unwrap();
+    let k2 = radial_stiffness(&model, model.rest_positions(), 2)
+        .unwrap()
+        .mean;
+    let mu = k2 / 3.8;
+    let ratio = flat / (-0.95 * mu);
+    assert!(
+        ratio > 0.7 && ratio < 1.0,
+        "threshold / (−19/20 μ) = {ratio}"
+    );
+    assert!(static_l2_threshold(&mesh, mat(2.5), conventions(), 1e-300).is_err());
+}

@@ -32,6 +32,9 @@ struct LimitRun {
     edge_mean: f64,
     material: [f64; 4],
     mu: f64,
+    /// |γ̃_R| of the ball's static linear l = 2 threshold (K_2's linear zero).
+    static_threshold: Option<f64>,
+    static_error: Option<String>,
     run: BodyRun,
 }
 
@@ -105,6 +108,8 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
                 r.material.b_m,
             ],
             mu: r.mu,
+            static_threshold: r.static_threshold,
+            static_error: r.static_error.clone(),
             run: BodyRun::new("ball", r.run.clone()),
         })
         .collect();
@@ -123,6 +128,8 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
         let (mu_m, mu_s) = mean_std(&mus);
         let (a_m, _) = mean_std(&abar);
         let (g_m, g_s) = mean_std(&g);
+        let st: Vec<f64> = mine.iter().filter_map(|r| r.static_threshold).collect();
+        let (st_m, st_s) = mean_std(&st);
         for r in &mine {
             if let Some(v) = r.run.transition_gamma_r_abs {
                 pts.push((r.edge_mean, v));
@@ -133,6 +140,7 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
             "mu_mean": mu_m, "mu_std": mu_s,
             "transition_gamma_r_abs_mean": g_m, "transition_gamma_r_abs_std": g_s,
             "transitions": g.len(), "runs": mine.len(),
+            "static_threshold_mean": st_m, "static_threshold_std": st_s, "static_thresholds": st.len(),
             "selected": mine.iter().map(|r| r.run.selected).collect::<Vec<_>>(),
             "snap_through": mine.iter().map(|r| r.run.snap_through).collect::<Vec<_>>(),
         }));
@@ -197,7 +205,14 @@ pub(super) fn continuum_limit(ctx: &mut Ctx) -> anyhow::Result<()> {
         Axis::lin("mean edge ā").range(0.0, amax),
         Axis::lin("|γ̃_R| at the transition"),
     )
-    .with(Series::points("runs (each seed)", pts.clone(), color(0)));
+    .with(Series::points("runs (each seed)", pts.clone(), color(0)))
+    .with(Series::points(
+        "static K_2 linear zero (each seed)",
+        runs.iter()
+            .filter_map(|r| r.static_threshold.map(|g| (r.edge_mean, g)))
+            .collect(),
+        color(5),
+    ));
     if let Some((c0, c1, _)) = limit.linear {
         tr = tr.with(Series::line(
             "linear extrapolation",
