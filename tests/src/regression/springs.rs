@@ -19,7 +19,7 @@ use elastocap_springs::spectrum::{
     radial_stiffnesses, static_l2_threshold, sweep_with_spectrum, zero_crossing,
 };
 use elastocap_springs::sweep::{SweepOptions, sweep};
-use elastocap_springs::transition::{ContinuumLimit, LimitOptions, continuum_limit};
+use elastocap_springs::transition::{ContinuumLimit, LimitOptions, continuum_limit, poly_fit};
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};
 use std::sync::OnceLock;
 
@@ -412,6 +412,22 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
             limit_study()?
                 .gap_to_l2_threshold(elastocap_springs::continuum::lattice_kappa(2.5))
                 .ok_or_else(|| "fewer than three transitions to extrapolate".to_string())
+        }),
+        ("springs.continuum_limit_static_threshold", || {
+            // The balls' own static linear l = 2 threshold (K_2's linear zero), extrapolated
+            // linearly in ā like the transitions.
+            let l = limit_study()?;
+            let pts: Vec<(f64, f64)> = l
+                .runs
+                .iter()
+                .filter_map(|r| r.static_threshold.map(|g| (r.run.edge_mean, g)))
+                .collect();
+            if pts.len() != l.runs.len() {
+                return Err("a run's static threshold could not be computed".into());
+            }
+            poly_fit(&pts, 1)
+                .map(|(c, _)| c[0])
+                .ok_or_else(|| "fewer than three static thresholds to extrapolate".to_string())
         }),
         ("springs.fitted_kappa_r", || {
             let lm = fold_lambda_m()?;
