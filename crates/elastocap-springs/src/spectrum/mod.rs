@@ -61,6 +61,17 @@
 //! theory, linear in the surface stress with a slope that bending shares: adding κ shifts it as
 //! a tension κ l(l + 1)/R² would. [`effective_kappa`] and [`effective_mu`] invert that for the
 //! ball's own eigenvalues.
+//!
+//! ## Static stiffness
+//!
+//! [`radial_stiffness`] asks the ball directly what the static theory is about: the normal
+//! stiffness K_l (pressure per normal displacement) to a radial surface traction Y_lm n, one
+//! sparse solve per m with the factorised Hessian. In the static limit of Eq. DispersionSphere
+//! K_l = (l − 1)(l + 2)[|Γ_c(l)|μ/R + (γ + κ l(l + 1)/R²)/R²]: its elastic part gives μ, its
+//! slope in γ the coupling to the surface stress, its stiffening by bending κ for each l, and
+//! its zero the threshold ([`static_l2_threshold`] extrapolates K_2 linearly in γ from the
+//! passive ball). No mode has to be found or labelled, and the mass matrix (the identity here)
+//! does not enter.
 
 use crate::solve::{Newton, NewtonOptions};
 use crate::{Error, Objective, SparsePattern};

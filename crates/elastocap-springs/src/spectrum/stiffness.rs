@@ -30,7 +30,8 @@ pub struct RadialStiffness {
 /// (which fixes only the rigid part of u, and Fᵀu does not see it) and
 /// K_lm = ⟨t, t⟩_A / Fᵀu = Σ_i A_i Y_lm(n_i)² / Fᵀu. In the linear theory of the sphere
 /// (Eq. DispersionSphere, static) a normal displacement u_r = ε Y_lm needs the pressure
-/// K_l ε Y_lm with K_l = K_el(l) + (l − 1)(l + 2)(γ + κ l(l + 1)/R²)/R²: tension and bending
+/// K_l ε Y_lm with K_l = K_el(l) + (l − 1)(l + 2)(γ + κ l(l + 1)/R²)/R², the elastic part
+/// K_el(l) = (l − 1)(l + 2)|Γ_c(l)|μ/R: tension and bending
 /// enter only through Γ = γ̃_R + κ̃_R l(l + 1), so [`super::effective_kappa`] applies to K_l as
 /// to an eigenvalue of polar number l — without having to find the mode (the static response
 /// to a radial Y_lm traction is one field, whatever modes it excites).
