@@ -442,6 +442,28 @@ mod tests {
         vol
     }
 
+    /// The largest 6 × volume by which a point lies outside a boundary face of the cells (0 when
+    /// every point is behind or on every boundary face: the union is the convex hull).
+    fn hull_excursion(p: &[[f64; 3]], tets: &[[usize; 4]]) -> f64 {
+        let mut faces: HashMap<[usize; 3], Vec<[usize; 3]>> = HashMap::new();
+        for &[a, b, c, d] in tets {
+            // The faces of a positive cell, each oriented so that the cell lies behind it.
+            for f in [[b, c, d], [a, d, c], [a, b, d], [a, c, b]] {
+                let mut k = f;
+                k.sort();
+                faces.entry(k).or_default().push(f);
+            }
+        }
+        let mut worst = 0.0f64;
+        for fs in faces.values().filter(|fs| fs.len() == 1) {
+            let [a, b, c] = fs[0];
+            for q in p {
+                worst = worst.max(orient(&p[a], &p[b], &p[c], q));
+            }
+        }
+        worst
+    }
+
     #[test]
     fn random_points_fill_their_hull() {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
@@ -574,8 +596,26 @@ mod tests {
             }
             let t = delaunay(&p).unwrap();
             let vol = check(&p, &t);
-            // Two sums of O(100) terms of O(1): rounding ~1e-14.
-            proptest::prop_assert!((vol - hull).abs() < 1e-11 * hull.max(1.0), "{} vs {}", vol, hull);
+            // The union of the cells is the convex hull: every point lies behind (or on) every
+            // boundary face, so the boundary is convex and encloses the set.
+            let outside = hull_excursion(&p, &t);
+            proptest::prop_assert!(outside <= 1e-12 * ext.powi(3), "a point {} outside a boundary face", outside);
+            // parry's hull is the second, independent reference where it is itself a convex
+            // hull: on some lattice sets with coplanar points it is not (a face with points on
+            // both sides), and its volume is then wrong, not ours.
+            let hp: Vec<[f64; 3]> = hv.iter().map(|a| [a.x, a.y, a.z]).collect();
+            let parry_convex = hi.iter().all(|f| {
+                let [a, b, c] = f.map(|i| hp[i as usize]);
+                let (lo, up) = p.iter().fold((0.0f64, 0.0f64), |(lo, up), q| {
+                    let o = orient(&a, &b, &c, q);
+                    (lo.min(o), up.max(o))
+                });
+                lo.abs().min(up.abs()) <= 1e-9 * ext.powi(3)
+            });
+            if parry_convex {
+                // Two sums of O(100) terms of O(1): rounding ~1e-14.
+                proptest::prop_assert!((vol - hull).abs() < 1e-11 * hull.max(1.0), "{} vs {}", vol, hull);
+            }
         }
     }
 
