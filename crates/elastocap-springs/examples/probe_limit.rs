@@ -1,12 +1,16 @@
 //! Diagnostic probe: one spacing of the continuum-limit study (the `continuum-limit` scene's
 //! runs at an edge the scene does not run by default), each sweep step printed as it finishes
 //! and each seed's transition when its run ends.
-//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N]`
+//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N] [--to LAMBDA_M]`
 //!
 //! `--max-iterations` caps each relaxation's Newton iterations (the study's default is 200): on
 //! a fine mesh a relaxation that does not converge past the transition costs that many
 //! factorisations, three times per step (the step is halved twice) and for two steps, before
 //! the run stops marked.
+//!
+//! `--to` moves the end of the λ_m grid (the study's is 0.3): under the study's scaling the
+//! network's surface stress at a given λ_m shrinks in proportion to the edge, so below a = 0.1
+//! the grid must reach lower λ_m for the same |γ̃_R|.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_springs::transition::{LimitOptions, continuum_limit_with};
 
@@ -21,6 +25,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         max_iterations = Some(n);
         args.drain(i..=i + 1);
     }
+    let mut to = None;
+    if let Some(i) = args.iter().position(|a| a == "--to") {
+        let v: f64 = args.get(i + 1).ok_or("--to needs a number")?.parse()?;
+        to = Some(v);
+        args.drain(i..=i + 1);
+    }
     let edge: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(0.3);
     let seeds: Vec<u64> = args[1.min(args.len())..]
         .iter()
@@ -32,6 +42,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if let Some(n) = max_iterations {
         lo.sweep.newton.max_iterations = n;
+    }
+    if let Some(v) = to {
+        lo.sweep.to = v;
     }
     let t0 = std::time::Instant::now();
     let limit = continuum_limit_with(
