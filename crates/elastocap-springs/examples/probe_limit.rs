@@ -1,7 +1,7 @@
 //! Diagnostic probe: one spacing of the continuum-limit study (the `continuum-limit` scene's
 //! runs at an edge the scene does not run by default), each sweep step printed as it finishes
 //! and each seed's transition when its run ends.
-//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N] [--to LAMBDA_M]`
+//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N] [--to LAMBDA_M] [--step STEP]`
 //!
 //! `--max-iterations` caps each relaxation's Newton iterations (the study's default is 200): on
 //! a fine mesh a relaxation that does not converge past the transition costs that many
@@ -11,6 +11,9 @@
 //! `--to` moves the end of the λ_m grid (the study's is 0.3): under the study's scaling the
 //! network's surface stress at a given λ_m shrinks in proportion to the edge, so below a = 0.1
 //! the grid must reach lower λ_m for the same |γ̃_R|.
+//!
+//! `--step` sets the grid step (the study's is 0.025; the smallest sub-step stays a quarter of
+//! it): a finer grid narrows the bracket of a transition whose relaxations past it fail.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_springs::transition::{LimitOptions, continuum_limit_with};
 
@@ -31,6 +34,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         to = Some(v);
         args.drain(i..=i + 1);
     }
+    let mut step = None;
+    if let Some(i) = args.iter().position(|a| a == "--step") {
+        let v: f64 = args.get(i + 1).ok_or("--step needs a number")?.parse()?;
+        step = Some(v);
+        args.drain(i..=i + 1);
+    }
     let edge: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(0.3);
     let seeds: Vec<u64> = args[1.min(args.len())..]
         .iter()
@@ -45,6 +54,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if let Some(v) = to {
         lo.sweep.to = v;
+    }
+    if let Some(v) = step {
+        lo.sweep.step = v;
+        lo.sweep.min_step = v / 4.0;
     }
     let t0 = std::time::Instant::now();
     let limit = continuum_limit_with(
