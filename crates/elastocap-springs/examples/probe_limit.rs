@@ -1,7 +1,7 @@
 //! Diagnostic probe: one spacing of the continuum-limit study (the `continuum-limit` scene's
 //! runs at an edge the scene does not run by default), each sweep step printed as it finishes
 //! and each seed's transition when its run ends.
-//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N] [--to LAMBDA_M] [--step STEP]`
+//! `cargo run --release -p elastocap-springs --example probe_limit -- EDGE [SEED ...] [--max-iterations N] [--to LAMBDA_M] [--step STEP] [--keep-orientation]`
 //!
 //! `--max-iterations` caps each relaxation's Newton iterations (the study's default is 200): on
 //! a fine mesh a relaxation that does not converge past the transition costs that many
@@ -14,6 +14,9 @@
 //!
 //! `--step` sets the grid step (the study's is 0.025; the smallest sub-step stays a quarter of
 //! it): a finer grid narrows the bracket of a transition whose relaxations past it fail.
+//!
+//! `--keep-orientation` makes every relaxation reject trial points that invert a cell
+//! (`NewtonOptions::keep_orientation`).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // an example stops at its first failure
 use elastocap_springs::transition::{LimitOptions, continuum_limit_with};
 
@@ -40,6 +43,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         step = Some(v);
         args.drain(i..=i + 1);
     }
+    let keep_orientation = args.iter().any(|a| a == "--keep-orientation");
+    args.retain(|a| a != "--keep-orientation");
     let edge: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(0.3);
     let seeds: Vec<u64> = args[1.min(args.len())..]
         .iter()
@@ -55,6 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(v) = to {
         lo.sweep.to = v;
     }
+    lo.sweep.newton.keep_orientation = keep_orientation;
     if let Some(v) = step {
         lo.sweep.step = v;
         lo.sweep.min_step = v / 4.0;

@@ -109,6 +109,13 @@ pub trait Objective: Sync {
     /// Writes the Hessian's values at `x`, in the order of [`Objective::hessian_pattern`],
     /// into `values` (overwriting them).
     fn hessian_values(&self, x: &[f64], values: &mut [f64]);
+    /// Number of inverted elements (signed volume ≤ 0) at `x`; 0 for an objective without
+    /// elements (the default). A solver asked to keep orientation
+    /// ([`NewtonOptions::keep_orientation`](crate::solve::NewtonOptions::keep_orientation))
+    /// rejects every trial point with more of them than its start.
+    fn inverted_count(&self, _x: &[f64]) -> usize {
+        0
+    }
 }
 
 #[cfg(test)]

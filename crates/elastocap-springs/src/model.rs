@@ -895,6 +895,16 @@ impl Objective for Model {
         &self.pattern
     }
 
+    fn inverted_count(&self, x: &[f64]) -> usize {
+        if x.len() != self.rest.len() {
+            return 0;
+        }
+        self.tet_vertices
+            .iter()
+            .filter(|&&v| signed_volume(&gather(x, v)) <= 0.0)
+            .count()
+    }
+
     fn hessian_values(&self, x: &[f64], values: &mut [f64]) {
         values.iter_mut().for_each(|v| *v = 0.0);
         if x.len() != self.rest.len() || values.len() != self.pattern.nnz() {

@@ -74,6 +74,10 @@ pub struct SolveReport {
     /// point, without a new Hessian or factorisation
     /// ([`Newton::set_reuse_factor`](crate::solve::Newton::set_reuse_factor)); 0 for L-BFGS.
     pub reused_factor_steps: usize,
+    /// Line-search trial points rejected because they inverted elements
+    /// ([`NewtonOptions::keep_orientation`](crate::solve::NewtonOptions::keep_orientation));
+    /// 0 without that option and for L-BFGS.
+    pub orientation_rejections: usize,
     /// Wall-clock time of the call, in seconds.
     pub seconds: f64,
 }

@@ -262,6 +262,7 @@ pub(super) fn lbfgs_impl(
         final_shift: 0.0,
         lowest_eigenvalue: None,
         reused_factor_steps: 0,
+        orientation_rejections: 0,
         seconds: 0.0,
     };
     let mut s_hist: Vec<Vec<f64>> = Vec::with_capacity(m);

@@ -71,6 +71,15 @@ pub struct NewtonOptions {
     /// [`FactorOrdering::Auto`]). It changes the cost of each factorisation, not its result
     /// beyond round-off.
     pub ordering: FactorOrdering,
+    /// Reject every trial point of the line search at which more elements are inverted
+    /// ([`Objective::inverted_count`]) than at the start of the relaxation (default `false`).
+    /// The volume penalty of Eq. VolumeConstraint is finite and far from convex for an inverted
+    /// tetrahedron, so a relaxation that crosses into inversion can land where no shift makes
+    /// the Hessian factorisable; with this set it stays on the side it started on and, if the
+    /// minimum lies beyond, stops unconverged there instead. The rejected trials are counted in
+    /// [`SolveReport::orientation_rejections`]. Relaxations that never try to invert a cell are
+    /// unchanged.
+    pub keep_orientation: bool,
 }
 
 /// Fill-reducing ordering of [`Newton`]'s sparse Cholesky factorisation.
@@ -114,6 +123,7 @@ impl Default for NewtonOptions {
             lowest_eigenvalue: true,
             max_factor_bytes: None,
             ordering: FactorOrdering::Auto,
+            keep_orientation: false,
         }
     }
 }
@@ -383,6 +393,11 @@ pub struct Newton {
     /// Most steps per [`Newton::minimize`] taken with the factorisation already held (see
     /// [`Newton::set_reuse_factor`]); 0: every step factorises a fresh Hessian.
     reuse_steps: usize,
+    /// Inverted elements at the start of the current [`Newton::minimize`], the most a trial
+    /// point may have under [`NewtonOptions::keep_orientation`].
+    inverted_start: usize,
+    /// Trial points rejected for inverting elements in the current [`Newton::minimize`].
+    orientation_rejections: usize,
 }
 
 impl fmt::Debug for Newton {
@@ -462,6 +477,8 @@ impl Newton {
             d: vec![0.0; n],
             roundoff_acceptance: true,
             reuse_steps: 0,
+            inverted_start: 0,
+            orientation_rejections: 0,
         })
     }
 
@@ -546,7 +563,14 @@ impl Newton {
             final_shift: 0.0,
             lowest_eigenvalue: None,
             reused_factor_steps: 0,
+            orientation_rejections: 0,
             seconds: 0.0,
+        };
+        self.orientation_rejections = 0;
+        self.inverted_start = if self.opts.keep_orientation {
+            obj.inverted_count(x)
+        } else {
+            0
         };
         let mut f = obj.gradient(x, &mut self.g_full);
         gather(&self.g_full, &self.free, &mut self.g);
@@ -629,6 +653,7 @@ impl Newton {
                 self.lowest_eigenvalue(obj, x, tau_prev, &mut rep.factorizations);
         }
         rep.seconds = t0.elapsed().as_secs_f64();
+        rep.orientation_rejections = self.orientation_rejections;
         Ok(rep)
     }
 
@@ -774,6 +799,12 @@ impl Newton {
             self.x_trial.copy_from_slice(x);
             for (&i, &d) in self.free.iter().zip(&self.d) {
                 self.x_trial[i] += alpha * d;
+            }
+            if self.opts.keep_orientation && obj.inverted_count(&self.x_trial) > self.inverted_start
+            {
+                self.orientation_rejections += 1;
+                alpha *= 0.5;
+                continue;
             }
             let ft = obj.gradient(&self.x_trial, &mut self.g_trial_full);
             gather(&self.g_trial_full, &self.free, &mut self.g_trial);
@@ -1077,6 +1108,67 @@ mod tests {
     fn solve(obj: &impl Objective, o: NewtonOptions, x: &mut [f64]) -> SolveReport {
         let mut newton = Newton::new(obj, o).unwrap();
         newton.minimize(obj, x).unwrap()
+    }
+
+    /// Sites F = Σ (x_i + 1)², minimum at x = −1, with every x_i ≤ 0 counted as an inverted
+    /// element: the plain solver steps straight to the minimum; told to keep orientation, it
+    /// rejects each trial that crosses zero (one step length for all sites), never leaves
+    /// x > 0, and stops unconverged against the boundary (the minimum is on the other side),
+    /// with the rejections counted. A start that already has
+    /// "inverted" sites may keep them: only new ones are refused.
+    #[test]
+    fn keep_orientation_refuses_trial_points_that_invert_elements() {
+        struct Sided<O>(O);
+        impl<O: Objective> Objective for Sided<O> {
+            fn dim(&self) -> usize {
+                self.0.dim()
+            }
+            fn energy(&self, x: &[f64]) -> f64 {
+                self.0.energy(x)
+            }
+            fn gradient(&self, x: &[f64], g: &mut [f64]) -> f64 {
+                self.0.gradient(x, g)
+            }
+            fn hessian_pattern(&self) -> &SparsePattern {
+                self.0.hessian_pattern()
+            }
+            fn hessian_values(&self, x: &[f64], values: &mut [f64]) {
+                self.0.hessian_values(x, values)
+            }
+            fn inverted_count(&self, x: &[f64]) -> usize {
+                x.iter().filter(|&&v| v <= 0.0).count()
+            }
+        }
+        let obj = Sided(Chain::new(
+            3,
+            0.0,
+            |_, x: f64| ((x + 1.0) * (x + 1.0), 2.0 * (x + 1.0), 2.0),
+            |_, _, _| (0.0, [0.0; 2], [0.0; 3]),
+        ));
+        let keep = NewtonOptions {
+            keep_orientation: true,
+            max_iterations: 30,
+            ..opts(1e-10)
+        };
+        let mut x = vec![1.0, 2.0, 0.5];
+        let plain = solve(&obj, opts(1e-10), &mut x);
+        assert!(
+            plain.converged && plain.orientation_rejections == 0,
+            "{plain:?}"
+        );
+        assert!(x.iter().all(|&v| (v + 1.0).abs() < 1e-12), "{x:?}");
+        let mut x = vec![1.0, 2.0, 0.5];
+        let rep = solve(&obj, keep.clone(), &mut x);
+        assert!(!rep.converged && rep.orientation_rejections > 0, "{rep:?}");
+        // Stopped against the boundary: every site still positive, the one that got there
+        // first (its step is the shortest) at zero's doorstep.
+        assert!(x.iter().all(|&v| v > 0.0) && x[2] < 1e-6, "{x:?}");
+        // One site starts on the far side: it may stay there (and reach its minimum); the
+        // others may not cross.
+        let mut x = vec![-0.5, 2.0, 0.5];
+        let rep = solve(&obj, keep, &mut x);
+        assert!(!rep.converged && rep.orientation_rejections > 0, "{rep:?}");
+        assert!(x[1] > 0.0 && x[2] > 0.0 && x[0] <= 0.0, "{x:?}");
     }
 
     /// A factor over its memory budget is a typed error from `Newton::new`, stating the bytes

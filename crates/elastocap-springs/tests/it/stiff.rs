@@ -123,11 +123,14 @@ fn an_inverted_tetrahedron_is_reported_and_the_signed_penalty_restores_it() {
         before.contains(&t),
         "the mirrored cell is reported: {before:?}"
     );
+    use elastocap_springs::Objective;
+    assert_eq!(m.inverted_count(&x), before.len());
     let fixed = m.gauge_dofs(&x).unwrap();
+    let start = x.clone();
     let mut n = Newton::new(
         &m,
         NewtonOptions {
-            fixed,
+            fixed: fixed.clone(),
             ..Default::default()
         },
     )
@@ -136,4 +139,25 @@ fn an_inverted_tetrahedron_is_reported_and_the_signed_penalty_restores_it() {
     assert!(rep.converged);
     // |V| would have a second minimum at the mirror image; the signed penalty has not.
     assert!(m.inverted_cells(&x).unwrap().is_empty());
+    // Keeping orientation refuses only new inversions: the start's inverted cell may (and
+    // does) turn back, to the same minimum.
+    let mut y = start;
+    let mut n = Newton::new(
+        &m,
+        NewtonOptions {
+            fixed,
+            keep_orientation: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let rep = n.minimize(&m, &mut y).unwrap();
+    assert!(rep.converged, "{rep:?}");
+    assert_eq!(m.inverted_count(&y), 0);
+    let dmax = x
+        .iter()
+        .zip(&y)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(dmax < 1e-6, "the two relaxations differ by {dmax}");
 }
