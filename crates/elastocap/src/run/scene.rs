@@ -183,6 +183,9 @@ pub struct Solver {
     pub max_iterations: usize,
     /// Estimate the lowest eigenvalue of the reduced Hessian at each step (default true).
     pub lowest_eigenvalue: bool,
+    /// Refuse line-search steps that invert a cell (default false;
+    /// [`NewtonOptions::keep_orientation`]).
+    pub keep_orientation: bool,
 }
 
 impl Default for Solver {
@@ -192,6 +195,7 @@ impl Default for Solver {
             gradient_tol: n.gradient_tol,
             max_iterations: n.max_iterations,
             lowest_eigenvalue: n.lowest_eigenvalue,
+            keep_orientation: n.keep_orientation,
         }
     }
 }
@@ -587,6 +591,7 @@ impl Scene {
                 max_iterations: self.solver.max_iterations,
                 fixed: Vec::new(),
                 lowest_eigenvalue: self.solver.lowest_eigenvalue,
+                keep_orientation: self.solver.keep_orientation,
                 ..NewtonOptions::default()
             },
             ..d
@@ -713,6 +718,19 @@ mod tests {
         ));
         assert_eq!(e.field.as_deref(), Some("material"), "{e}");
         assert_eq!(scene_err("[1, 2]").field, None);
+    }
+
+    #[test]
+    fn solver_keys_reach_the_newton_options() {
+        let s = Scene::parse(&QUICK.replace(
+            "\"material\"",
+            "\"solver\": {\"max_iterations\": 40, \"keep_orientation\": true}, \"material\"",
+        ))
+        .unwrap();
+        let n = s.sweep_options().newton;
+        assert!(n.keep_orientation && n.max_iterations == 40);
+        let n = Scene::parse(QUICK).unwrap().sweep_options().newton;
+        assert!(!n.keep_orientation && n.max_iterations == 200);
     }
 
     #[test]
