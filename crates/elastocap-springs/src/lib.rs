@@ -19,6 +19,7 @@ pub mod continuum;
 mod error;
 pub mod fit;
 mod hessian;
+pub mod imperfection;
 pub mod kappa_fit;
 pub mod measure;
 mod model;

@@ -8,6 +8,7 @@ use super::CheckFn;
 use elastocap_mesh::{Solid, ball, edge_for_vertices};
 use elastocap_springs::continuum::model_surface_stress;
 use elastocap_springs::continuum::{dimensional_mu, paper_gamma, paper_kappa};
+use elastocap_springs::imperfection::imperfect_sweep;
 use elastocap_springs::kappa_fit::kappa_r_from_fold;
 use elastocap_springs::measure::{
     BendingOptions, SurfacePatch, measure_bending, measure_moduli, measure_mu_sliding,
@@ -19,7 +20,9 @@ use elastocap_springs::spectrum::{
     radial_stiffnesses, static_l2_threshold, sweep_with_spectrum, zero_crossing,
 };
 use elastocap_springs::sweep::{SweepOptions, sweep};
-use elastocap_springs::transition::{ContinuumLimit, LimitOptions, continuum_limit, poly_fit};
+use elastocap_springs::transition::{
+    ContinuumLimit, LimitOptions, continuum_limit, poly_fit, scaled_material,
+};
 use elastocap_springs::{Conventions, Material, Model, SpringConstant};
 use std::sync::OnceLock;
 
@@ -428,6 +431,48 @@ pub(super) fn checks() -> Vec<(&'static str, CheckFn)> {
             poly_fit(&pts, 1)
                 .map(|(c, _)| c[0])
                 .ok_or_else(|| "fewer than three static thresholds to extrapolate".to_string())
+        }),
+        ("springs.imperfection_transition_spread", || {
+            // Spread of |γ̃_R| at the fastest change of the paper-spacing ball's shape over rest
+            // spheroids ε = −0.04, 0, +0.04 (five to eight times the mesh's own anisotropy).
+            let e = |e: elastocap_springs::Error| e.to_string();
+            let edge0 = LimitOptions::paper_edge().map_err(e)?;
+            let mut lo = LimitOptions::paper(vec![edge0]).map_err(e)?;
+            lo.sweep.step = 0.005;
+            lo.sweep.min_step = 0.005 / 4.0;
+            lo.sweep.to = 0.42;
+            let mesh = ball(1.0, edge0, SEED).map_err(|e| e.to_string())?;
+            let mat = scaled_material(edge0, lo.edge0, lo.alpha_m);
+            let mu = measure_moduli(&mesh, mat, lo.conventions, lo.mu_strain, lo.mu_gradient_tol)
+                .map_err(e)?
+                .mu_spheroid;
+            let mids: Vec<Result<f64, String>> = std::thread::scope(|sc| {
+                let runs: Vec<_> = [-0.04, 0.0, 0.04]
+                    .map(|eps| {
+                        let (mesh, lo) = (&mesh, &lo);
+                        sc.spawn(move || {
+                            let path =
+                                imperfect_sweep(mesh, eps, mat, lo.conventions, mu, &lo.sweep)
+                                    .map_err(|e| e.to_string())?;
+                            let (p, q) = path
+                                .fastest_change()
+                                .ok_or_else(|| format!("ε = {eps}: no step"))?;
+                            Ok(0.5 * (p.gamma_r_abs + q.gamma_r_abs))
+                        })
+                    })
+                    .into_iter()
+                    .collect();
+                runs.into_iter()
+                    .map(|h| h.join().unwrap_or_else(|_| Err("a sweep panicked".into())))
+                    .collect()
+            });
+            let mids: Vec<f64> = mids.into_iter().collect::<Result<_, _>>()?;
+            let (lo_, hi) = mids
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &m| {
+                    (a.min(m), b.max(m))
+                });
+            Ok(hi - lo_)
         }),
         ("springs.fitted_kappa_r", || {
             let lm = fold_lambda_m()?;
