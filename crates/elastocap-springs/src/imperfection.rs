@@ -6,7 +6,7 @@
 //! is set by the body's own nonlinear response instead.
 
 use crate::sweep::{SweepOptions, sweep};
-use crate::transition::{gyration_axes, poly_fit};
+use crate::transition::{check_mu, gyration_axes, poly_fit};
 use crate::{Conventions, Error, Material, Model};
 use elastocap_mesh::TetMesh;
 
@@ -122,20 +122,14 @@ pub fn imperfect_sweep(
     mu: f64,
     opts: &SweepOptions,
 ) -> Result<ImperfectPath, Error> {
-    if !(mu > 0.0 && mu.is_finite()) {
-        return Err(Error::InvalidParameter {
-            name: "mu",
-            value: mu,
-            allowed: "a finite number > 0",
-        });
-    }
+    check_mu(mu)?;
     let m = spheroidal_imperfection(mesh, eps)?;
     let mut model = Model::new(&m, material, conventions, opts.from)?;
     let mut x = model.rest_positions().to_vec();
     let rest_anisotropy = anisotropy(gyration_axes(&x)?);
     let mut points = Vec::new();
     let mut all_ok = true;
-    let records = sweep(&mut model, &mut x, opts, |r, xs| {
+    sweep(&mut model, &mut x, opts, |r, xs| {
         all_ok &= r.ok();
         points.push(PathPoint {
             lambda_m: r.lambda_m,
@@ -145,7 +139,6 @@ pub fn imperfect_sweep(
         });
         Ok(())
     })?;
-    debug_assert_eq!(records.len(), points.len());
     Ok(ImperfectPath {
         eps,
         rest_anisotropy,
@@ -176,6 +169,19 @@ mod tests {
             let zmax = m.vertices.iter().map(|v| v[2].abs()).fold(0.0, f64::max);
             let z0 = mesh.vertices.iter().map(|v| v[2].abs()).fold(0.0, f64::max);
             assert!((zmax / z0 - (1.0 + eps)).abs() < 1e-12);
+        }
+        for mu in [0.0, f64::NAN] {
+            assert!(matches!(
+                imperfect_sweep(
+                    &mesh,
+                    0.0,
+                    Material::paper(0.4),
+                    Conventions::default(),
+                    mu,
+                    &SweepOptions::default()
+                ),
+                Err(Error::InvalidParameter { name: "mu", .. })
+            ));
         }
         for bad in [f64::NAN, 0.6, -0.51] {
             assert!(matches!(

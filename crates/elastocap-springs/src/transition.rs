@@ -206,13 +206,7 @@ pub fn first_transition_with(
     opts: &SweepOptions,
     mut on_step: impl FnMut(&TransitionStep),
 ) -> Result<FirstTransition, Error> {
-    if !(mu > 0.0 && mu.is_finite()) {
-        return Err(Error::InvalidParameter {
-            name: "mu",
-            value: mu,
-            allowed: "a finite number > 0",
-        });
-    }
+    check_mu(mu)?;
     let t0 = Instant::now();
     let mut model = Model::new(mesh, material, conventions, opts.from)?;
     let mut x = model.rest_positions().to_vec();
@@ -293,6 +287,19 @@ pub fn first_transition_with(
         stopped_unconverged,
         seconds: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// `mu`, the modulus that scales a surface stress into |γ̃_R|, is a finite number > 0.
+pub(crate) fn check_mu(mu: f64) -> Result<(), Error> {
+    if mu > 0.0 && mu.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::InvalidParameter {
+            name: "mu",
+            value: mu,
+            allowed: "a finite number > 0",
+        })
+    }
 }
 
 /// Least-squares fit y = c₀ + c₁x (+ c₂x² …, `degree`): the coefficients and the standard error
